@@ -31,6 +31,22 @@ add_library(gmsh::gmsh UNKNOWN IMPORTED)
 set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION ${GMSH_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${GMSH_INCLUDE_DIR})
 
+# The finite-element solvers' linear algebra and parallel I/O: Open MPI, PETSc (hypre, MUMPS),
+# SuiteSparse CHOLMOD for the fast direct solve on one rank, and parallel HDF5 for fields.
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(suitesparse::cholmod UNKNOWN IMPORTED)
+set_target_properties(suitesparse::cholmod PROPERTIES IMPORTED_LOCATION ${CHOLMOD_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "HDF5 found at ${HDF5_INCLUDE_DIRS} is not the parallel build: install libhdf5-openmpi-dev")
+endif()
+
 add_subdirectory(common)
 add_subdirectory(coupler)
 add_subdirectory(adapters)

@@ -13,7 +13,7 @@
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "fluid-solver/model/Tube1d.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 #include "systole/Participant.hpp"
 
 #include <algorithm>
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
     systole::log::setTag(args.participant + ":0");
     const auto scene = systole::yaml::Settings::loadFile(args.scene);
     // The mesh name is all this needs beyond the settings; fromScene throws every problem found.
-    const auto entry = systole::solid::findSceneParticipant(scene, args.participant);
+    const auto entry = systole::findSceneParticipant(scene, args.participant);
     const auto settings = systole::fluid::Tube1dSettings::fromScene(scene, args.participant);
     if (args.check) return 0;
     run(args, entry.mesh, settings);

@@ -14,7 +14,7 @@
 #include "common/Log.hpp"
 #include "rigid-solver/model/Standalone.hpp"
 #include "rigid-solver/model/Trajectory.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 
 #include <sstream>
 #include <string>
@@ -65,7 +65,7 @@ int runStandalone(const CommandLine& args) {
 
 int runCoupled(const CommandLine& args) {
   const auto scene = systole::yaml::Settings::loadFile(args.scene);
-  const auto entry = systole::solid::findSceneParticipant(scene, args.participant);
+  const auto entry = systole::findSceneParticipant(scene, args.participant);
   const auto settings = systole::rigid::RigidSettings::fromScene(scene, args.participant);
   if (const std::string problem = systole::rigid::missingSurfaceProblem(settings); !problem.empty())
     throw systole::ConfigError(scene.file() + ": participants." + args.participant +

@@ -11,7 +11,7 @@
 // nearest-neighbor mapping has real work to do.
 #include "common/Error.hpp"
 #include "common/Log.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 #include "solid-solver/model/TubeWall1d.hpp"
 #include "systole/Participant.hpp"
 
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     systole::log::setTag(args.participant + ":0");
     const auto scene = systole::yaml::Settings::loadFile(args.scene);
     // The mesh name is all this needs beyond the settings; fromScene throws every problem found.
-    const auto entry = systole::solid::findSceneParticipant(scene, args.participant);
+    const auto entry = systole::findSceneParticipant(scene, args.participant);
     const auto settings = systole::solid::TubeWall1dSettings::fromScene(scene, args.participant);
     if (args.check) return 0;
     run(args, entry.mesh, settings);

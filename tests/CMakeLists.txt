@@ -43,3 +43,15 @@ foreach(t test_integration test_stability)
       systole-rigid-pressure-dummy systole-dummy-cpp systole-dummy-c)
   endif()
 endforeach()
+
+# Finite-element areas (each guarded so a tree without them still configures). The owner of each
+# area edits only its own block.
+if(TARGET systole_fem)
+  systole_test(fem LIBS systole_fem)
+endif()
+if(TARGET systole_solid_fe)
+  systole_test(solid-fe LIBS systole_solid_fe)
+endif()
+if(TARGET systole_fluid_ns)
+  systole_test(fluid-ns LIBS systole_fluid_ns)
+endif()

@@ -1,7 +1,7 @@
 #include "Tube1dSettings.hpp"
 
 #include "common/yaml/Settings.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 
 namespace systole::fluid {
 
@@ -32,9 +32,9 @@ Tube1dSettings Tube1dSettings::read(const yaml::Settings& node) {
 
 Tube1dSettings Tube1dSettings::fromScene(const yaml::Settings& scene,
                                          const std::string& participant) {
-  const solid::SceneParticipant entry = solid::findSceneParticipant(scene, participant);
+  const SceneParticipant entry = findSceneParticipant(scene, participant);
   Tube1dSettings result;
-  if (solid::requireModel(entry, "tube-1d", "systole-fluid")) result = read(entry.settings);
+  if (requireModel(entry, "tube-1d", "systole-fluid")) result = read(entry.settings);
   scene.errors().throwIfAny();
   return result;
 }

@@ -16,7 +16,7 @@
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "rigid-solver/model/RigidSettings.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 #include "systole/Participant.hpp"
 
 #include <cmath>
@@ -77,8 +77,8 @@ int main(int argc, char** argv) {
     if (scenePath.empty() || name.empty()) throw systole::ConfigError(usage());
     systole::log::setTag(name + ":0");
     const auto scene = systole::yaml::Settings::loadFile(scenePath);
-    const auto entry = systole::solid::findSceneParticipant(scene, name);
-    systole::solid::requireModel(entry, "angle-pressure", "systole-rigid-pressure-dummy");
+    const auto entry = systole::findSceneParticipant(scene, name);
+    systole::requireModel(entry, "angle-pressure", "systole-rigid-pressure-dummy");
     const std::string rigidName = entry.settings.requiredString("rigid");
     const double p0 = entry.settings.number("pressure", 10.0);
     const double zeroAngle = entry.settings.number("zero-angle", 1.0, systole::yaml::Range::positive());

@@ -1,7 +1,7 @@
 #include "RigidSettings.hpp"
 
 #include "SettingsValues.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 
 #include <set>
 
@@ -28,9 +28,9 @@ RigidSettings RigidSettings::read(const yaml::Settings& node) {
 }
 
 RigidSettings RigidSettings::fromScene(const yaml::Settings& scene, const std::string& participant) {
-  const solid::SceneParticipant entry = solid::findSceneParticipant(scene, participant);
+  const SceneParticipant entry = findSceneParticipant(scene, participant);
   RigidSettings result;
-  if (solid::requireModel(entry, "rigid-6dof", "systole-rigid")) {
+  if (requireModel(entry, "rigid-6dof", "systole-rigid")) {
     if (entry.settings.present()) {
       result = read(entry.settings);
     } else {

@@ -1,6 +1,6 @@
 #include "TubeWall1d.hpp"
 
-#include "SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 #include "common/Error.hpp"
 #include "common/yaml/Settings.hpp"
 

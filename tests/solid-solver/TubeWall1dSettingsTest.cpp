@@ -1,7 +1,7 @@
 // Settings of tube-wall-1d as read from a scene: defaults, every key, and the errors a user sees.
 #include "common/Error.hpp"
 #include "common/yaml/Settings.hpp"
-#include "solid-solver/model/SceneParticipant.hpp"
+#include "common/yaml/SceneParticipant.hpp"
 #include "solid-solver/model/TubeWall1d.hpp"
 
 #include <catch2/catch.hpp>
@@ -68,10 +68,10 @@ TEST_CASE("a missing participant is reported with the names the scene has", "[se
       systole::yaml::Settings::loadString("participants:\n  Fluid: {model: tube-1d, mesh: F}\n  "
                                           "Solid: {model: tube-wall-1d, mesh: S}\n",
                                           "scene.yaml");
-  CHECK_THROWS_WITH(systole::solid::findSceneParticipant(scene, "Solido"),
+  CHECK_THROWS_WITH(systole::findSceneParticipant(scene, "Solido"),
                     Catch::Contains("'Solido'") && Catch::Contains("Fluid Solid") &&
                         Catch::Contains("did you mean 'Solid'"));
-  const auto entry = systole::solid::findSceneParticipant(scene, "Solid");
+  const auto entry = systole::findSceneParticipant(scene, "Solid");
   CHECK(entry.mesh == "S");
   CHECK(entry.model == "tube-wall-1d");
 }

@@ -2,15 +2,13 @@
 // What a solver reads of its participant entry in a scene: the model name, its one mesh and the
 // `settings:` mapping. The coupler validates the rest of the entry (solver, args, ...); a solver
 // checks only what it owns, so it never calls finish() on the participant mapping itself.
-//
-// Shared by systole-solid and systole-fluid (the fluid models link this library). It would sit
-// better in common/ next to Settings; it lives here until that folder's owner takes it.
+// Shared by every solver executable.
 #include "common/yaml/Settings.hpp"
 
 #include <string>
 #include <string_view>
 
-namespace systole::solid {
+namespace systole {
 
 struct SceneParticipant {
   yaml::Settings entry;    ///< participants.<name>
@@ -30,4 +28,4 @@ SceneParticipant findSceneParticipant(const yaml::Settings& scene, const std::st
 bool requireModel(const SceneParticipant& participant, std::string_view expected,
                   std::string_view solver);
 
-} // namespace systole::solid
+} // namespace systole

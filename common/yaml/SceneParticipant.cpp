@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-namespace systole::solid {
+namespace systole {
 
 SceneParticipant findSceneParticipant(const yaml::Settings& scene, const std::string& name) {
   const yaml::Settings participants = scene.child("participants");
@@ -55,4 +55,4 @@ bool requireModel(const SceneParticipant& participant, std::string_view expected
   return false;
 }
 
-} // namespace systole::solid
+} // namespace systole
