@@ -60,7 +60,7 @@ public:
     for (const auto& m : self->meshes) meshes_[m];
     for (const auto& e : scene_.coupling.exchanges) {
       if (e.from == name_) writes_[{e.fromMesh, e.data}].dimension = e.dimension;
-      if (e.to == name_) reads_[{e.toMesh, e.data}].dimension = e.dimension;
+      if (e.to == name_) reads_[{e.toMesh, e.readData}].dimension = e.readDimension;
       if (e.from == name_ && e.initialize) initialWrites_ = true;
     }
   }

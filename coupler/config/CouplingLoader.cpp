@@ -259,8 +259,10 @@ void loadExchanges(const Settings& exchange, Scene& scene) {
       }
     }
     if (!x.data.empty() && !x.to.empty()) {
-      if (auto [first, inserted] = received.emplace(std::pair{x.data, x.to}, x.line); !inserted) {
-        e.error("'" + x.data + "' is already sent to '" + x.to + "' by the exchange at line " +
+      // Keyed on what the reader receives: a converted pressure arrives as Force.
+      if (auto [first, inserted] = received.emplace(std::pair{x.readData, x.to}, x.line);
+          !inserted) {
+        e.error("'" + x.readData + "' is already sent to '" + x.to + "' by the exchange at line " +
                 std::to_string(first->second) + "; a participant receives each data once");
       }
     }

@@ -72,9 +72,8 @@ std::vector<scheme::CouplingData> buildData(const config::Scene& scene, Particip
     d.source = &hub.mesh(e.fromMesh);
     d.target = &hub.mesh(e.toMesh);
     d.mapping = mapping::makeMapping(e.mapping, e.mappingSettings);
-    if (e.convert != config::DataConversion::None) // mapping::PressureToForce, not wired yet
-      throw ConfigError("exchange of " + e.data + " at line " + std::to_string(e.line) +
-                        ": convert: pressure-to-force is not supported by this coupler build yet");
+    if (e.convert == config::DataConversion::PressureToForce)
+      d.toForce = std::make_unique<mapping::PressureToForce>(*d.source);
     d.mapping->compute(*d.source, *d.target);
     d.allocate();
     if (e.initialize) {

@@ -15,11 +15,17 @@ void CouplingData::allocate() {
 protocol::DataBlock CouplingData::mappedForReader() const {
   protocol::DataBlock block;
   block.mesh = settings.toMesh;
-  block.data = settings.data;
-  block.dimension = settings.dimension;
-  block.values.resize(settings.dimension * target->vertexCount());
-  mapping->map(std::span<const double>(sent.data(), static_cast<std::size_t>(sent.size())),
-               block.values, settings.dimension);
+  block.data = settings.readData;
+  block.dimension = settings.readDimension;
+  block.values.resize(settings.readDimension * target->vertexCount());
+  std::span<const double> values(sent.data(), static_cast<std::size_t>(sent.size()));
+  std::vector<double> forces;
+  if (toForce) {
+    forces.resize(3 * source->vertexCount());
+    toForce->apply(values, forces);
+    values = forces;
+  }
+  mapping->map(values, block.values, settings.readDimension);
   return block;
 }
 

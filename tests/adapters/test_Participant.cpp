@@ -113,3 +113,26 @@ TEST_CASE("the C API reports failures through return codes and messages", "[adap
   CHECK_THAT(systole_last_error(p), Catch::Contains("before initialize()"));
   systole_destroy(p);
 }
+
+TEST_CASE("a converted pressure is read as Force, 3 values per vertex", "[adapter]") {
+  const auto dir = std::filesystem::temp_directory_path() / "systole-adapter-convert";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "scene.yaml").string();
+  std::ofstream(path) << "scene: adapter-convert\n"
+                         "time: {window: 0.1, end: 1.0}\n"
+                         "participants:\n"
+                         "  Fluid: {solver: f, mesh: Fluid-Faces}\n"
+                         "  Solid: {solver: s, mesh: Solid-Nodes}\n"
+                         "coupling:\n"
+                         "  scheme: serial-explicit\n"
+                         "  order: [Fluid, Solid]\n"
+                         "  exchange:\n"
+                         "    - {data: Pressure, from: Fluid, to: Solid, convert: pressure-to-force,\n"
+                         "       mapping: {method: nearest-neighbor, constraint: conservative}}\n"
+                         "    - {data: Displacement, from: Solid, to: Fluid}\n";
+  Participant fluid("Fluid", path), solid("Solid", path);
+  CHECK(fluid.getDataDimensions("Fluid-Faces", "Pressure") == 1);
+  CHECK(solid.getDataDimensions("Solid-Nodes", "Force") == 3);
+  CHECK_THROWS_WITH(solid.getDataDimensions("Solid-Nodes", "Pressure"),
+                    Catch::Contains("does not write or read 'Pressure'"));
+}
