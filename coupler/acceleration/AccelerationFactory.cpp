@@ -17,7 +17,7 @@ std::unique_ptr<Acceleration> makeAcceleration(const config::AccelerationSetting
     return Preconditioner(settings.preconditioner, blocks, settings.preconditionerFactors);
   };
   QuasiNewtonSettings qn{settings.initialRelaxation, settings.columns, settings.reuseWindows,
-                         settings.filter, settings.filterLimit};
+                         settings.filter, settings.filterLimit, settings.complementRelaxation};
   switch (settings.method) {
   case config::AccelerationMethod::None: return nullptr;
   case config::AccelerationMethod::Constant:

@@ -15,7 +15,7 @@ IqnImvj::IqnImvj(QuasiNewtonSettings settings, Preconditioner preconditioner,
 }
 
 Eigen::VectorXd IqnImvj::applyPast(const Eigen::VectorXd& v) const {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(v.size());
+  Eigen::VectorXd out = (1.0 - settings().complementRelaxation) * v;
   for (const auto& f : factors_)
     out += f.wTilde * f.r.triangularView<Eigen::Upper>().solve(f.q.transpose() * f.weights.apply(v));
   return out;
@@ -26,8 +26,7 @@ Eigen::MatrixXd IqnImvj::correctedW() const {
   Eigen::MatrixXd w(cols.front().w.size(), static_cast<Eigen::Index>(cols.size()));
   Eigen::Index j = 0;
   for (const auto& c : cols) {
-    w.col(j) = c.w;
-    if (!factors_.empty()) w.col(j) -= applyPast(c.v);
+    w.col(j) = c.w - applyPast(c.v);
     ++j;
   }
   return w;
@@ -36,9 +35,7 @@ Eigen::MatrixXd IqnImvj::correctedW() const {
 Eigen::VectorXd IqnImvj::update(const Eigen::VectorXd& output, const Eigen::VectorXd& residual) {
   const Eigen::VectorXd scaled = preconditioner().apply(residual);
   const Eigen::VectorXd alpha = qr().solve(scaled);
-  Eigen::VectorXd next = output - correctedW() * alpha;
-  if (!factors_.empty()) next -= applyPast(residual);
-  return next;
+  return output - correctedW() * alpha - applyPast(residual);
 }
 
 Eigen::VectorXd IqnImvj::fallback(const Eigen::VectorXd& input, const Eigen::VectorXd& output,
@@ -50,10 +47,14 @@ Eigen::VectorXd IqnImvj::fallback(const Eigen::VectorXd& input, const Eigen::Vec
 
 void IqnImvj::windowConverged() {
   if (!columns().empty()) {
-    Eigen::MatrixXd w(columns().front().w.size(), static_cast<Eigen::Index>(columns().size()));
+    const Eigen::Index n = columns().front().w.size();
+    Eigen::MatrixXd w(n, static_cast<Eigen::Index>(columns().size())), v(w.rows(), w.cols());
     Eigen::Index j = 0;
-    for (const auto& c : columns()) w.col(j++) = c.w;
-    Factor f{correctedW(), w, qr().q(), qr().r(), preconditioner()};
+    for (const auto& c : columns()) {
+      w.col(j) = c.w;
+      v.col(j++) = c.v;
+    }
+    Factor f{correctedW(), w, v, qr().q(), qr().r(), preconditioner()};
     factors_.push_front(std::move(f));
   }
   if (static_cast<long>(factors_.size()) > chunk_) {
@@ -61,7 +62,8 @@ void IqnImvj::windowConverged() {
     else if (restart_ == config::ImvjRestart::LastWindow) {
       // J from the newest window alone: its correction becomes its whole secant information.
       factors_.erase(factors_.begin() + 1, factors_.end());
-      factors_.front().wTilde = factors_.front().w;
+      factors_.front().wTilde =
+          factors_.front().w - (1.0 - settings().complementRelaxation) * factors_.front().v;
     }
   }
   QuasiNewton::windowConverged();

@@ -4,7 +4,8 @@
 // secant information, x^{k+1} = x~^k - (J r + (W - J V) a),  a = argmin ||V a - r||.
 // J is stored as low-rank factors, one per window (W~_j, Q_j, R_j: J v = sum W~_j R_j^-1 Q_j^T v),
 // so nothing n×n is formed. Restarts keep the cost bounded: after `chunk` windows, either start
-// from scratch (zero) or keep only the newest window's factors (last-window).
+// from scratch (zero) or keep only the newest window's factors (last-window). The factors correct
+// a base J_0 = (1 - ω) I, ω the complement-relaxation (1: J_0 = 0, the classic method).
 #include "QuasiNewton.hpp"
 
 #include <deque>
@@ -24,15 +25,15 @@ private:
   Eigen::VectorXd update(const Eigen::VectorXd& output, const Eigen::VectorXd& residual) override;
   Eigen::VectorXd fallback(const Eigen::VectorXd& input, const Eigen::VectorXd& output,
                            const Eigen::VectorXd& residual) override;
-  /// J v with the stored factors of past windows (v unscaled: each factor applies the weights it
-  /// was made with, so later changes of the preconditioner do not distort it).
+  /// J v: the base J_0 v plus the stored factors of past windows (v unscaled: each factor applies
+  /// the weights it was made with, so later changes of the preconditioner do not distort it).
   Eigen::VectorXd applyPast(const Eigen::VectorXd& v) const;
   /// W - J V for this window's columns.
   Eigen::MatrixXd correctedW() const;
 
   struct Factor {
     Eigen::MatrixXd wTilde; ///< W - J_before V: this window's correction of J
-    Eigen::MatrixXd w;      ///< W itself, for a restart that keeps only this window
+    Eigen::MatrixXd w, v;   ///< W and V themselves, for a restart that keeps only this window
     Eigen::MatrixXd q, r;   ///< QR of the preconditioned V
     Preconditioner weights; ///< the preconditioner as it was for this window
   };

@@ -11,6 +11,8 @@ QuasiNewton::QuasiNewton(QuasiNewtonSettings settings, Preconditioner preconditi
   if (!(settings_.initialRelaxation > 0.0 && settings_.initialRelaxation <= 1.0))
     throw ConfigError("initial-relaxation must be in (0, 1]");
   if (settings_.columns < 1) throw ConfigError("columns must be >= 1");
+  if (!(settings_.complementRelaxation > 0.0 && settings_.complementRelaxation <= 1.0))
+    throw ConfigError("complement-relaxation must be in (0, 1]");
 }
 
 Eigen::VectorXd QuasiNewton::absorb(const Eigen::VectorXd& input, const Eigen::VectorXd& output) {

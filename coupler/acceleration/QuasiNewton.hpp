@@ -18,6 +18,7 @@ struct QuasiNewtonSettings {
   long reuseWindows = 0;
   config::QrFilter filter = config::QrFilter::Qr2;
   double filterLimit = 1e-3;
+  double complementRelaxation = 1.0; ///< see config::AccelerationSettings
 };
 
 class QuasiNewton : public Acceleration {

@@ -423,12 +423,15 @@ void loadAcceleration(const Settings& acceleration, const std::string& scheme, S
                    {"initial-relaxation", {"aitken", "iqn-ils", "iqn-imvj"}},
                    {"preconditioner", {"aitken", "iqn-ils", "iqn-imvj"}},
                    {"columns", qn},
+                   {"complement-relaxation", qn},
                    {"filter", qn},
                    {"reuse-windows", {"iqn-ils"}},
                    {"restart", {"iqn-imvj"}}});
   out.relaxation = acceleration.number("relaxation", out.relaxation, Range{0.0, 1.0, true});
   out.initialRelaxation =
       acceleration.number("initial-relaxation", out.initialRelaxation, Range{0.0, 1.0, true});
+  out.complementRelaxation = acceleration.number("complement-relaxation", out.complementRelaxation,
+                                                 Range{0.0, 1.0, true});
   const Settings data = acceleration.child("data");
   const bool serial = scheme == kImplicit;
   for (const Settings& element : data.elements()) {

@@ -106,6 +106,11 @@ struct AccelerationSettings {
   double relaxation = 0.5;       ///< constant: factor r of seed eq. 1, (0, 1]
   /// aitken, iqn-*: relaxation of the first iteration when there is no history yet, (0, 1]
   double initialRelaxation = 0.1;
+  /// iqn-*: relaxation of the part of the residual the secant columns do not span, (0, 1].
+  /// 1 is the classic method (a full fixed-point step there). Smaller values make the first
+  /// iterations of a window, while the history is thin, behave like relaxation: the method
+  /// starts with an inverse Jacobian -ω I instead of -I (for IQN-IMVJ: J_0 = (1 - ω) I).
+  double complementRelaxation = 1.0;
   long columns = 50;      ///< iqn-*: most residual differences kept (newest first), >= 1
   long reuseWindows = 8;  ///< iqn-ils: past windows whose columns are reused, >= 0
   QrFilter filter = QrFilter::Qr2;

@@ -16,9 +16,16 @@ const std::vector<double> kStiffness = {1e3, 1e4, 1e5};
 const std::vector<std::pair<double, int>> kWindows = {{0.01, 5}, {0.0025, 10}, {0.000625, 20}};
 
 const char* kIls = "    method: iqn-ils\n    data: [CrossSectionLength]\n    initial-relaxation: 0.01\n"
+                   "    complement-relaxation: 0.05\n"
                    "    columns: 50\n    reuse-windows: 8\n    filter: {type: qr2, limit: 1.0e-3}";
 const char* kImvj = "    method: iqn-imvj\n    data: [CrossSectionLength]\n    initial-relaxation: 0.01\n"
+                    "    complement-relaxation: 0.05\n"
                     "    filter: {type: qr2, limit: 1.0e-3}\n    restart: {mode: last-window, chunk-windows: 8}";
+// complement-relaxation 0.05: the first quasi-Newton steps of window 1, with one or two columns,
+// take a full fixed-point step on the rest of the residual, and at the softest wall that step
+// leaves the tube law's range (measured with 1.0: IQN-ILS fails at E = 1e3, window 0.000625;
+// IQN-IMVJ also at window 0.0025; both in window 1). Relaxing that part makes all 18 points
+// converge; it costs iterations where the full step was safe (E = 1e4, window 0.01: 5.8 -> 8.2).
 const char* kAitken = "    method: aitken\n    data: [CrossSectionLength]\n    initial-relaxation: 0.01";
 const char* kPlain = "    method: constant\n    data: [CrossSectionLength]\n    relaxation: 1.0";
 
@@ -37,16 +44,6 @@ std::string caseName(const char* method, double e, double w) {
   return n.str();
 }
 } // namespace
-
-/// The grid points where the quasi-Newton methods must converge. Measured exceptions, all at the
-/// softest wall (E = 1e3) where the wall triples its area change per pascal compared with the
-/// classic case: IQN-ILS fails at the smallest window, IQN-IMVJ (whose Jacobian of past windows
-/// extrapolates worse in this very nonlinear regime) also at window 0.0025. They stop with
-/// "probably diverged"; a first-iteration predictor is the open item.
-bool mustConverge(const std::string& method, double e, double window) {
-  if (e > 5e3) return true;
-  return method == "iqn-ils" ? window > 0.001 : window > 0.005;
-}
 
 /// Either a converged run that matches the monolithic reference, or a clean stop that says the
 /// iteration diverged: non-zero exit, a message, no NaN in any output.
@@ -81,10 +78,8 @@ TEST_CASE("quasi-Newton converges in every window and matches the monolithic ref
         // Coupling tolerance 1e-5 relative on both data; a converged quasi-Newton run solves the
         // monolithic equations up to about that residual (measured: below 3e-6 everywhere).
         checkHonest(r, 1e-4);
-        if (mustConverge(method, e, window)) {
-          CHECK(r.success);
-          CHECK(r.iterations.size() == static_cast<std::size_t>(windows));
-        }
+        CHECK(r.success);
+        CHECK(r.iterations.size() == static_cast<std::size_t>(windows));
       }
 }
 

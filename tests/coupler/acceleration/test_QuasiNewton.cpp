@@ -30,8 +30,9 @@ struct LinearMap {
   }
 };
 
-QuasiNewtonSettings settings(long columns, long reuse, QrFilter filter, double limit) {
-  return QuasiNewtonSettings{0.1, columns, reuse, filter, limit};
+QuasiNewtonSettings settings(long columns, long reuse, QrFilter filter, double limit,
+                             double complementRelaxation = 1.0) {
+  return QuasiNewtonSettings{0.1, columns, reuse, filter, limit, complementRelaxation};
 }
 
 /// Iterates one window until |r| <= tol; returns the iterations used (each = one H evaluation).
@@ -103,6 +104,47 @@ TEST_CASE("IQN-ILS solves an n-dimensional linear fixed point in at most n+1 ite
     CHECK(k <= n + 2);
     CHECK((x - h.fixedPoint()).norm() < 1e-8);
   }
+}
+
+TEST_CASE("complement relaxation keeps the n+1 bound of both quasi-Newton methods",
+          "[acceleration][iqn]") {
+  // With J_0 = -omega I instead of -I the iterates still span the Krylov space of the residual
+  // map (a scaled start does not change it), so a linear map is still solved in n+1 steps, up to
+  // rounding: the small complement steps make V worse conditioned (measured at omega 0.05, n 8:
+  // the step n+1 lands at |r| = 5.5e-8 from |r0| = 1.7, against 1.2e-14 with omega 1), hence the
+  // tolerance 1e-6 here.
+  for (double omega : {0.05, 0.3})
+    for (int n : {3, 8}) {
+      const LinearMap h(n);
+      IqnIls ils(settings(50, 0, QrFilter::Qr1, 1e-14, omega),
+                 Preconditioner(PreconditionerKind::Constant, {n}));
+      IqnImvj imvj(settings(50, 0, QrFilter::Qr1, 1e-14, omega),
+                   Preconditioner(PreconditionerKind::Constant, {n}), systole::config::ImvjRestart::None, 8);
+      for (Acceleration* acc : {static_cast<Acceleration*>(&ils), static_cast<Acceleration*>(&imvj)}) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+        const int k = iterate(*acc, h, x, 1e-6);
+        INFO(acc->name() << " omega = " << omega << " n = " << n);
+        CHECK(k > 0);
+        CHECK(k <= n + 2);
+        CHECK((x - h.fixedPoint()).norm() < 1e-5);
+      }
+    }
+}
+
+TEST_CASE("complement relaxation relaxes only the residual the columns do not span",
+          "[acceleration][iqn]") {
+  // Two unknowns, one column V = (1, 0): the step along e_1 is the secant one, the e_2 part of
+  // the residual gets omega times a full step. Hand computation below.
+  const double omega = 0.25;
+  IqnIls acc(settings(50, 0, QrFilter::Qr2, 1e-10, omega), Preconditioner(PreconditionerKind::Constant, {2}));
+  const Eigen::Vector2d x0(0.0, 0.0), out0(1.0, 2.0); // r0 = (1, 2)
+  const Eigen::Vector2d x1 = acc.next(x0, out0);      // no history: 0.1-relaxation
+  CHECK((x1 - Eigen::Vector2d(0.1, 0.2)).norm() < 1e-15);
+  const Eigen::Vector2d out1(3.1, 2.2);               // r1 = (3, 2): V = r1 - r0 = (2, 0)
+  // a = argmin |V a + r1| = -1.5; W = out1 - out0 = (2.1, 0.2); x~1 + W a = (-0.05, 1.9);
+  // unexplained r1 + V a = (0, 2) gets (1 - omega) of it taken back: (-0.05, 1.9 - 1.5).
+  const Eigen::Vector2d x2 = acc.next(x1, out1);
+  CHECK((x2 - Eigen::Vector2d(-0.05, 0.4)).norm() < 1e-14);
 }
 
 TEST_CASE("IQN-ILS with reuse starts a new window from the old secant information",

@@ -30,6 +30,7 @@ TEST_CASE("IQN settings are read with their defaults", "[scene][acceleration]") 
       scene("parallel-implicit", kConvergence +
                                      "  acceleration:\n    method: iqn-imvj\n    data: [Displacement, Force]\n"
                                      "    initial-relaxation: 0.2\n    columns: 30\n"
+                                     "    complement-relaxation: 0.3\n"
                                      "    filter: {type: qr1, limit: 1.0e-2}\n"
                                      "    preconditioner: {type: constant, factors: [1.0, 1.0e-3]}\n"
                                      "    restart: {mode: zero, chunk-windows: 4}\n"
@@ -43,6 +44,7 @@ TEST_CASE("IQN settings are read with their defaults", "[scene][acceleration]") 
   CHECK(a.data == std::vector<std::string>{"Displacement", "Force"});
   CHECK(a.initialRelaxation == 0.2);
   CHECK(a.columns == 30);
+  CHECK(a.complementRelaxation == 0.3);
   CHECK(a.filter == QrFilter::Qr1);
   CHECK(a.filterLimit == 1e-2);
   CHECK(a.preconditioner == PreconditionerKind::Constant);
@@ -54,6 +56,7 @@ TEST_CASE("IQN settings are read with their defaults", "[scene][acceleration]") 
   const Scene d = loadSceneFromString(
       scene("serial-implicit", kConvergence + "  acceleration: {method: iqn-ils, data: [Displacement]}\n"), "t.yaml");
   CHECK(d.coupling.acceleration.reuseWindows == 8);
+  CHECK(d.coupling.acceleration.complementRelaxation == 1.0);
   CHECK(d.coupling.acceleration.filter == QrFilter::Qr2);
   CHECK(d.coupling.acceleration.preconditioner == PreconditionerKind::ResidualSum);
 }
@@ -65,6 +68,12 @@ TEST_CASE("acceleration keys that do not fit the method are refused", "[scene][a
   CHECK_THAT(errorOf(scene("serial-implicit", kConvergence +
                                                   "  acceleration: {method: iqn-imvj, data: [Displacement], reuse-windows: 2}\n")),
              Catch::Contains("reuse-windows: applies only to method: iqn-ils"));
+  CHECK_THAT(errorOf(scene("serial-implicit", kConvergence +
+                                                  "  acceleration: {method: aitken, data: [Displacement], complement-relaxation: 0.5}\n")),
+             Catch::Contains("complement-relaxation: applies only to method: iqn-ils, iqn-imvj"));
+  CHECK_THAT(errorOf(scene("serial-implicit", kConvergence +
+                                                  "  acceleration: {method: iqn-ils, data: [Displacement], complement-relaxation: 0}\n")),
+             Catch::Contains("complement-relaxation"));
   CHECK_THAT(errorOf(scene("parallel-implicit", kConvergence +
                                                     "  acceleration: {method: iqn-ils, data: [Force], preconditioner: {type: constant}}\n")),
              Catch::Contains("missing required key 'factors'"));
