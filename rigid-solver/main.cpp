@@ -11,6 +11,7 @@
 // Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error.
 #include "CoupledRun.hpp"
 #include "common/Error.hpp"
+#include "common/GuardedMain.hpp"
 #include "common/Log.hpp"
 #include "rigid-solver/model/Standalone.hpp"
 #include "rigid-solver/model/Trajectory.hpp"
@@ -76,27 +77,12 @@ int runCoupled(const CommandLine& args) {
   return 0;
 }
 
-// A ConfigError may carry several problems, one per line: log each as its own line.
-void logLines(const std::string& text) {
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) systole::log::error(line);
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return systole::guardedMain([&] {
     const CommandLine args = parse(argc, argv);
     systole::log::setTag(args.participant + (args.standalone ? ":standalone" : ":0"));
     return args.standalone ? runStandalone(args) : runCoupled(args);
-  } catch (const systole::ConfigError& e) {
-    logLines(e.what());
-    return 2;
-  } catch (const systole::Error& e) {
-    logLines(e.what());
-    return 1;
-  } catch (const std::exception& e) { // a bug, not a user error: still leave with a message
-    systole::log::error("internal error: ", e.what());
-    return 1;
-  }
+  });
 }

@@ -14,6 +14,7 @@
 // theorem that load is a moment P(φ) A (c - r)×n about the hinge point r (A the face area, c the box
 // centre), so with a torsion spring k the coupled equilibrium is k φ = P(φ) A ((c - r)×n)·a.
 #include "common/Error.hpp"
+#include "common/GuardedMain.hpp"
 #include "common/Log.hpp"
 #include "rigid-solver/model/RigidSettings.hpp"
 #include "common/yaml/SceneParticipant.hpp"
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  try {
+  return systole::guardedMain([&] {
     if (scenePath.empty() || name.empty()) throw systole::ConfigError(usage());
     systole::log::setTag(name + ":0");
     const auto scene = systole::yaml::Settings::loadFile(scenePath);
@@ -122,12 +123,5 @@ int main(int argc, char** argv) {
     participant.finalize();
     systole::log::info("final plate angle ", angle, " rad");
     return 0;
-  } catch (const systole::ConfigError& e) {
-    std::istringstream lines(e.what());
-    for (std::string line; std::getline(lines, line);) systole::log::error(line);
-    return 2;
-  } catch (const std::exception& e) {
-    systole::log::error(e.what());
-    return 1;
-  }
+  });
 }

@@ -1,6 +1,7 @@
 // Three participants in one implicit loop, as real processes through `systole run`: the ring
 // of tests/integration/scenes/three-ring.yaml converges to its closed-form fixed point in every
 // window, and the same ring without acceleration is stopped as diverging.
+#include "support/Csv.hpp"
 #include "support/Processes.hpp"
 #include "common/yaml/Settings.hpp"
 
@@ -38,24 +39,6 @@ Ring ringOf(const std::string& scene) {
   return ring;
 }
 
-/// watch CSV as column name -> values per window.
-std::map<std::string, std::vector<double>> readColumns(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream h(line);
-  for (std::string cell; std::getline(h, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream r(line);
-    std::size_t k = 0;
-    for (std::string cell; std::getline(r, cell, ','); ++k) columns[names.at(k)].push_back(std::stod(cell));
-  }
-  return columns;
-}
-
 } // namespace
 
 TEST_CASE("three participants converge in one parallel-implicit loop to the ring's fixed point",
@@ -67,7 +50,7 @@ TEST_CASE("three participants converge in one parallel-implicit loop to the ring
   REQUIRE(run.status.success());
 
   const Ring ring = ringOf(scene);
-  const auto a = readColumns(out + "/watch-a.csv"), b = readColumns(out + "/watch-b.csv");
+  const auto a = readCsv(out + "/watch-a.csv"), b = readCsv(out + "/watch-b.csv");
   REQUIRE(a.at("time").size() == 10);
   for (std::size_t w = 0; w < 10; ++w) {
     const auto expected = ring.fixedPoint(2.0, a.at("time")[w]);

@@ -7,7 +7,7 @@
 //   systole-test-ring-dummy --scene FILE --participant NAME [--check]
 // Settings (participants.NAME.settings): reads, writes (data names), gain, offset.
 #include "systole/Participant.hpp"
-#include "common/Error.hpp"
+#include "common/GuardedMain.hpp"
 #include "common/Log.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     else if (arg == "--scene" && i + 1 < argc) scene = argv[++i];
     else if (arg == "--participant" && i + 1 < argc) name = argv[++i];
   }
-  try {
+  return systole::guardedMain([&] {
     const auto document = systole::yaml::Settings::loadFile(scene);
     const auto entry = systole::findSceneParticipant(document, name);
     systole::requireModel(entry, "ring", "systole-test-ring-dummy");
@@ -60,11 +60,5 @@ int main(int argc, char** argv) {
     p.finalize();
     systole::log::info(name, ": finished ", windows, " windows");
     return 0;
-  } catch (const systole::ConfigError& e) {
-    systole::log::error(e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    systole::log::error(e.what());
-    return 1;
-  }
+  });
 }
