@@ -6,6 +6,8 @@ list(FILTER common_sources EXCLUDE REGEX "/common/fem/")
 add_library(systole_common STATIC ${common_sources})
 target_include_directories(systole_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(systole_common PUBLIC yaml-cpp Boost::boost Threads::Threads)
+# The mpi-port transport (common/transport/MpiPortChannel).
+target_link_libraries(systole_common PUBLIC MPI::MPI_CXX)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
   add_subdirectory(fem)

@@ -4,6 +4,8 @@
 #include "coupler/daemon/Coupler.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/transport/BufferMemory.hpp"
+#include "common/transport/MpiEngine.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +24,7 @@ std::string makeToken() {
 
 int main(int argc, char** argv) {
   systole::log::setTag("coupler");
+  systole::transport::keepFreedMemory();
   if (argc != 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr, "usage: systole-coupler SCENE.yaml\n");
     return argc == 2 ? 0 : 2;
@@ -30,12 +33,15 @@ int main(int argc, char** argv) {
     const auto scene = systole::config::loadScene(argv[1]);
     const char* env = std::getenv("SYSTOLE_TOKEN");
     systole::daemon::Coupler coupler(scene, env && *env ? env : makeToken());
-    return coupler.run();
+    const int code = coupler.run();
+    systole::transport::MpiEngine::shutdown(code); // mpi-port only; bounded
+    return code;
   } catch (const systole::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     systole::log::error(e.what());
+    systole::transport::MpiEngine::shutdown(1);
     return 1;
   }
 }

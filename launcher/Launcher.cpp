@@ -42,6 +42,9 @@ std::optional<std::vector<ParticipantCommand>> participantCommands(const config:
     if (!participant) continue; // SceneLoader guarantees the order names exist
     try {
       commands.push_back(makeParticipantCommand(*participant, absolutePath(scene.file), resolver));
+      const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
+      const std::string dir = overridden && *overridden ? overridden : scene.output.dir;
+      wrapForRanks(commands.back(), *participant, scene, absolutePath(dir), resolver);
     } catch (const ConfigError& e) {
       err << e.what() << '\n';
       ok = false;

@@ -20,6 +20,14 @@ struct ParticipantCommand {
 ParticipantCommand makeParticipantCommand(const config::ParticipantSettings& participant, const std::string& scenePath,
                                           const ExecutableResolver& resolver);
 
+/// A participant with `ranks: N > 1` runs as its own MPI job: `mpirun -np N --oversubscribe
+/// [--ompi-server file:URI] SOLVER ARGS...`. Over mpi-port the job must share the coupler's
+/// ompi-server (in `runDirectory`, or $OMPI_MCA_pmix_server_uri when the user runs one).
+/// Unchanged for 1 rank. Throws ConfigError when mpirun cannot be found.
+void wrapForRanks(ParticipantCommand& command, const config::ParticipantSettings& participant,
+                  const config::Scene& scene, const std::string& runDirectory,
+                  const ExecutableResolver& resolver);
+
 /// Replaces every occurrence of each {key} in `text`.
 std::string substitute(std::string text, const std::string& scenePath, const std::string& participant);
 

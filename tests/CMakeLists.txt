@@ -38,6 +38,14 @@ systole_test(rigid-solver LIBS systole_rigid_models LABELS unit)
 systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS integration)
 systole_test(stability LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS stability)
 
+# Transport (issue 8): the transport-independent integration cases ([transport]) once more over MPI
+# ports. Open MPI refuses to run as root without the two ALLOW variables (harmless otherwise).
+if(TARGET test_integration)
+  catch_discover_tests(test_integration TEST_SPEC "[transport]" TEST_PREFIX "integration/mpi-port/"
+    PROPERTIES LABELS integration TIMEOUT 120
+    ENVIRONMENT "SYSTOLE_TEST_TRANSPORT=mpi-port;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 # Process-level tests run the real executables: build them first.
 foreach(t test_integration test_stability)
   if(TARGET ${t})
@@ -57,14 +65,22 @@ if(TARGET systole_fem)
 endif()
 if(TARGET systole_solid_fe)
   systole_test(solid-fe LIBS systole_solid_fe)
+  if(TARGET test_solid_fe AND TARGET systole-solid)
+    add_dependencies(test_solid_fe systole-solid) # StandaloneTest runs the executable
+  endif()
   # Fine-mesh and long-time solid cases (minutes): not run in CI.
   systole_test(solid-fe-long LIBS systole_solid_fe LABELS long)
 endif()
 if(TARGET systole_fluid_ns)
   systole_test(fluid-ns LIBS systole_fluid_ns)
-  # ExecutableTest runs the real systole-fluid.
-  if(TARGET test_fluid_ns AND TARGET systole-fluid)
-    add_dependencies(test_fluid_ns systole-fluid)
+  if(TARGET test_fluid_ns)
+    # Cases tagged [.long] are hidden from the unit run above and registered here, label long.
+    catch_discover_tests(test_fluid_ns TEST_SPEC "[long]" TEST_PREFIX "fluid-ns-long/"
+      PROPERTIES LABELS long TIMEOUT 900)
+    # ExecutableTest runs the real systole-fluid.
+    if(TARGET systole-fluid)
+      add_dependencies(test_fluid_ns systole-fluid)
+    endif()
   endif()
 endif()
 

@@ -29,30 +29,41 @@ static double expected_pressure(double x, double t) {
   return (0.25 * (x + t) / 3.0 + sin(x + t)) / 0.875;
 }
 
+/* This process's place among the participant's MPI ranks, as mpirun sets it (0 of 1 without). */
+static int env_int(const char* key, int fallback) {
+  const char* value = getenv(key);
+  return value && *value ? atoi(value) : fallback;
+}
+
 int main(int argc, char** argv) {
   const char* scene = NULL;
   const char* name = "DummyC";
+  int check_fixed_point = 1; /* --check-fixed-point no: for timing runs that stop iterating early */
   for (int i = 1; i + 1 < argc; i += 2) {
     if (strcmp(argv[i], "--scene") == 0) scene = argv[i + 1];
     if (strcmp(argv[i], "--participant") == 0) name = argv[i + 1];
+    if (strcmp(argv[i], "--check-fixed-point") == 0) check_fixed_point = strcmp(argv[i + 1], "no") != 0;
   }
   if (argc > 1 && strcmp(argv[argc - 1], "--check") == 0) return 0;
 
-  systole_participant* p = systole_create(name, scene, 0, 1);
+  const int rank = env_int("OMPI_COMM_WORLD_RANK", 0), size = env_int("OMPI_COMM_WORLD_SIZE", 1);
+  systole_participant* p = systole_create(name, scene, rank, size);
   if (!p) {
     fprintf(stderr, "[DummyC] error: %s\n", systole_last_error(NULL));
     return 2;
   }
-  /* Same points as the C++ dummy, listed in reverse: the coupler's mapping sorts it out. */
+  /* Same points as the C++ dummy, listed in reverse: the coupler's mapping sorts it out. With
+     several ranks, each registers its contiguous share of the list. */
   double coords[3 * N];
   int ids[N];
-  for (int i = 0; i < N; ++i) {
-    coords[3 * i] = (double)(N - 1 - i);
+  const int first = rank * N / size, n = (rank + 1) * N / size - first;
+  for (int i = 0; i < n; ++i) {
+    coords[3 * i] = (double)(N - 1 - (first + i));
     coords[3 * i + 1] = 0.0;
     coords[3 * i + 2] = 0.0;
   }
   const char* mesh = "DummyC-Mesh";
-  check(p, systole_set_mesh_vertices(p, mesh, N, coords, ids), "set_mesh_vertices");
+  check(p, systole_set_mesh_vertices(p, mesh, n, coords, ids), "set_mesh_vertices");
   check(p, systole_initialize(p), "initialize");
 
   double displacement[3 * N], pressure[N];
@@ -64,12 +75,12 @@ int main(int argc, char** argv) {
     if (flag) saved_t = t;
     double dt = 0.0;
     check(p, systole_get_max_time_step_size(p, &dt), "get_max_time_step_size");
-    check(p, systole_read_data(p, mesh, "Displacement", N, ids, dt, displacement), "read_data");
-    for (int i = 0; i < N; ++i) {
+    check(p, systole_read_data(p, mesh, "Displacement", n, ids, dt, displacement), "read_data");
+    for (int i = 0; i < n; ++i) {
       const double mean = (displacement[3 * i] + displacement[3 * i + 1] + displacement[3 * i + 2]) / 3.0;
       pressure[i] = 0.25 * mean + sin(coords[3 * i] + t + dt);
     }
-    check(p, systole_write_data(p, mesh, "Pressure", N, ids, pressure), "write_data");
+    check(p, systole_write_data(p, mesh, "Pressure", n, ids, pressure), "write_data");
     check(p, systole_advance(p, dt), "advance");
     check(p, systole_requires_reading_checkpoint(p, &flag), "requires_reading_checkpoint");
     if (flag) {
@@ -78,7 +89,7 @@ int main(int argc, char** argv) {
     }
     t += dt;
     ++window;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n && check_fixed_point; ++i) {
       const double x = coords[3 * i];
       const double expected = 0.5 * expected_pressure(x, t) + x + t;
       if (fabs(displacement[3 * i] - expected) > 1e-6 * (1 + fabs(expected))) {

@@ -8,6 +8,7 @@
 // window that the coupled values it read are that fixed point (exit 3 if not).
 //
 //   systole-dummy-cpp --scene FILE --participant NAME [--crash-at-window K] [--sleep-ms MS]
+//                     [--check-fixed-point no]   (for timing runs that stop iterating early)
 #include "systole/Participant.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
@@ -22,6 +23,12 @@
 #include <vector>
 
 namespace {
+/// This process's place among the participant's MPI ranks, as mpirun sets it (0 of 1 without).
+int envInt(const char* key, int fallback) {
+  const char* value = std::getenv(key);
+  return value && *value ? std::atoi(value) : fallback;
+}
+
 // Closed-form coupled fixed point of both dummies (see solverdummy.c for the other half).
 double expectedPressure(double x, double t) {
   const double meanU = (x + t) / 3.0;
@@ -32,21 +39,24 @@ double expectedPressure(double x, double t) {
 int main(int argc, char** argv) {
   std::string scene, name = "DummyCpp";
   long crashAt = -1, sleepMs = 0;
+  bool checkFixedPoint = true;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--scene") scene = argv[i + 1];
     else if (key == "--participant") name = argv[i + 1];
     else if (key == "--crash-at-window") crashAt = std::atol(argv[i + 1]);
     else if (key == "--sleep-ms") sleepMs = std::atol(argv[i + 1]);
+    else if (key == "--check-fixed-point") checkFixedPoint = std::strcmp(argv[i + 1], "no") != 0;
   }
   if (argc > 1 && std::strcmp(argv[argc - 1], "--check") == 0) return 0; // no settings to check
   try {
     // 1. Create the participant from the scene.
-    systole::Participant p(name, scene);
-    // 2. Register the interface mesh.
-    const int n = 10;
+    const int rank = envInt("OMPI_COMM_WORLD_RANK", 0), size = envInt("OMPI_COMM_WORLD_SIZE", 1);
+    systole::Participant p(name, scene, rank, size);
+    // 2. Register the interface mesh: 10 vertices, or this rank's contiguous share of them.
+    const int total = 10, first = rank * total / size, n = (rank + 1) * total / size - first;
     std::vector<double> coords;
-    for (int i = 0; i < n; ++i) coords.insert(coords.end(), {double(i), 0.0, 0.0});
+    for (int i = first; i < first + n; ++i) coords.insert(coords.end(), {double(i), 0.0, 0.0});
     std::vector<systole::VertexID> ids(n);
     const std::string mesh = "DummyCpp-Mesh";
     p.setMeshVertices(mesh, coords, ids);
@@ -80,7 +90,7 @@ int main(int argc, char** argv) {
       }
       t += dt;
       ++window;
-      if (p.isTimeWindowComplete())
+      if (p.isTimeWindowComplete() && checkFixedPoint)
         for (int i = 0; i < n; ++i) {
           const double expected = expectedPressure(coords[3 * i], t);
           if (std::abs(pressure[i] - expected) > 1e-6 * (1 + std::abs(expected))) {

@@ -16,12 +16,14 @@ std::string env(const char* name) {
 }
 } // namespace
 
+std::string runDirectory(const config::Scene& scene) {
+  return env("SYSTOLE_OUTPUT_DIR").empty() ? scene.output.dir : env("SYSTOLE_OUTPUT_DIR");
+}
+
 CouplerAddress findCoupler(const config::Scene& scene) {
   CouplerAddress found{env("SYSTOLE_COUPLER"), env("SYSTOLE_TOKEN")};
   if (!found.address.empty()) return found;
-  const std::string dir = env("SYSTOLE_OUTPUT_DIR").empty() ? scene.output.dir
-                                                           : env("SYSTOLE_OUTPUT_DIR");
-  const std::string path = dir + "/.systole/coupler";
+  const std::string path = runDirectory(scene) + "/.systole/coupler";
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::milliseconds(static_cast<long long>(scene.coupler.connectTimeout * 1000));
   while (true) {

@@ -6,12 +6,14 @@
 namespace systole::adapter {
 
 struct CouplerAddress {
-  std::string address; ///< tcp://HOST:PORT
+  std::string address; ///< tcp://HOST:PORT or mpi-port:NAME
   std::string token;
 };
 
 /// $SYSTOLE_COUPLER / $SYSTOLE_TOKEN when set; else the coupler's address file in the output dir,
 /// waited for up to coupler.connect-timeout. Throws PeerError naming the file on expiry.
 CouplerAddress findCoupler(const config::Scene& scene);
+/// The run directory the coupler writes into: $SYSTOLE_OUTPUT_DIR, else the scene's output.dir.
+std::string runDirectory(const config::Scene& scene);
 
 } // namespace systole::adapter

@@ -6,6 +6,10 @@
 #include "common/Log.hpp"
 #include "common/protocol/Messages.hpp"
 #include "common/transport/IoThread.hpp"
+#include "common/transport/BufferMemory.hpp"
+#include "common/transport/MpiEngine.hpp"
+#include "common/transport/MpiPortChannel.hpp"
+#include "common/transport/OmpiServer.hpp"
 #include "common/transport/TcpChannel.hpp"
 
 #include <cmath>
@@ -45,7 +49,7 @@ using Key = std::pair<std::string, std::string>; // mesh, data
 class Participant::Impl {
 public:
   Impl(std::string_view name, std::string_view scenePath, int rank, int size)
-      : name_(name), scene_(config::loadScene(std::string(scenePath))) {
+      : name_(name), scene_(config::loadScene(std::string(scenePath))), rank_(rank), size_(size) {
     log::setTag(name_);
     const config::ParticipantSettings* self = scene_.findParticipant(name_);
     if (!self) {
@@ -54,9 +58,13 @@ public:
       throw ConfigError(scene_.file + ": participant '" + name_ + "' is not in the scene (it has: " +
                         names + ")");
     }
-    if (size != 1 || rank != 0)
-      throw Error("participant '" + name_ + "': rank " + std::to_string(rank) + " of " +
-                  std::to_string(size) + " requested, but this version couples 1 rank per participant");
+    if (size != self->ranks || rank < 0 || rank >= size)
+      throw ConfigError("participant '" + name_ + "': started as rank " + std::to_string(rank) +
+                        " of " + std::to_string(size) + ", but " + scene_.file + " gives it " +
+                        std::to_string(self->ranks) + " rank(s) (participants." + name_ +
+                        ".ranks); start it with mpirun -np " + std::to_string(self->ranks) +
+                        " or use `systole run`");
+    if (size > 1) log::setTag(name_ + ":" + std::to_string(rank));
     for (const auto& m : self->meshes) meshes_[m];
     for (const auto& e : scene_.coupling.exchanges) {
       if (e.from == name_) writes_[{e.fromMesh, e.data}].dimension = e.dimension;
@@ -74,6 +82,8 @@ public:
     } else if (channel_) {
       channel_->close();
     }
+    // mpi-port: flush, then finalise MPI if the adapter initialised it (bounded, see MpiEngine).
+    transport::MpiEngine::shutdown(state_ == State::Finalized ? 0 : 1);
   }
 
   void require(State expected, const char* call) const {
@@ -143,14 +153,22 @@ public:
       if (m.vertices() == 0)
         throw Error("initialize(): mesh '" + n + "' has no vertices; call setMeshVertices first");
     const adapter::CouplerAddress where = adapter::findCoupler(scene_);
+    transport::keepFreedMemory();
     transport::ChannelOptions options;
     options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
     options.heartbeat = scene_.coupler.heartbeat;
     options.peerTimeout = scene_.coupler.peerTimeout;
-    io_.emplace();
-    channel_ = transport::connectTcp(io_->context(), where.address, inbox_, options,
-                                     scene_.coupler.connectTimeout);
-    channel_->send(protocol::encode(protocol::Hello{name_, 0, 1, where.token, scene_.name}));
+    if (where.address.rfind("mpi-port:", 0) == 0) {
+      transport::useOmpiServer(transport::ompiServerUriPath(adapter::runDirectory(scene_)));
+      transport::MpiEngine::instance(); // initialises MPI before connectGroup() asks it
+      channel_ = transport::connectMpiPort(where.address, inbox_, options,
+                                           scene_.coupler.connectTimeout, connectGroup());
+    } else {
+      io_.emplace();
+      channel_ = transport::connectTcp(io_->context(), where.address, inbox_, options,
+                                       scene_.coupler.connectTimeout);
+    }
+    channel_->send(protocol::encode(protocol::Hello{name_, rank_, size_, where.token, scene_.name}));
     const protocol::Welcome welcome = protocol::decodeWelcome(awaitFrame());
     implicit_ = welcome.implicit;
     for (const auto& [n, m] : meshes_)
@@ -162,6 +180,18 @@ public:
     state_ = State::Running;
     log::debug("initialized; waiting for the first window");
     receiveStep();
+  }
+
+  /// The ranks that connect together over an MPI port: the whole job of a parallel participant.
+  MPI_Comm connectGroup() const {
+    if (size_ == 1) return MPI_COMM_SELF;
+    int worldSize = 0;
+    MPI_Comm_size(MPI_COMM_WORLD, &worldSize);
+    if (worldSize != size_)
+      throw Error("participant '" + name_ + "': " + std::to_string(size_) + " ranks declared, but " +
+                  "MPI_COMM_WORLD has " + std::to_string(worldSize) + "; over mpi-port a parallel " +
+                  "participant must be its own MPI job (mpirun -np " + std::to_string(size_) + ")");
+    return MPI_COMM_WORLD;
   }
 
   protocol::DataBlock block(const std::string& meshName, const std::string& data) {
@@ -221,6 +251,7 @@ public:
 
   std::string name_;
   config::Scene scene_;
+  int rank_ = 0, size_ = 1;
   std::map<std::string, LocalMesh> meshes_;
   std::map<Key, Buffer> writes_, reads_;
   bool initialWrites_ = false;

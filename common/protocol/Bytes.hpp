@@ -29,6 +29,8 @@ public:
     const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
     bytes_.insert(bytes_.end(), p, p + values.size_bytes());
   }
+  /// Room for `n` more bytes, so one large array is copied once, not regrown.
+  void reserve(std::size_t n) { bytes_.reserve(bytes_.size() + n); }
   std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
 private:

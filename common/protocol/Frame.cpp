@@ -48,4 +48,8 @@ std::vector<std::uint8_t> encodeFrame(const Frame& frame, std::uint32_t sequence
   return bytes;
 }
 
+void setSequence(std::vector<std::uint8_t>& encoded, std::uint32_t sequence) {
+  put32(encoded.data() + 12, sequence);
+}
+
 } // namespace systole::protocol

@@ -60,4 +60,7 @@ struct Frame {
 std::vector<std::uint8_t> encodeFrame(const Frame& frame, std::uint32_t sequence,
                                       std::size_t maxPayload = kDefaultMaxPayload);
 
+/// Rewrites the sequence field of an encoded frame (encoded early, numbered when it is sent).
+void setSequence(std::vector<std::uint8_t>& encoded, std::uint32_t sequence);
+
 } // namespace systole::protocol

@@ -15,14 +15,22 @@ std::uint16_t get16(const std::uint8_t* in) {
 } // namespace
 
 void FrameDecoder::feed(std::span<const std::uint8_t> bytes) {
+  if (buffer_.empty()) {
+    // Fast path (one whole message per read, as over MPI): frames straight from the caller's
+    // bytes, only an incomplete tail is buffered.
+    const std::size_t used = parse(bytes);
+    buffer_.assign(bytes.begin() + static_cast<std::ptrdiff_t>(used), bytes.end());
+    return;
+  }
   buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
-  parse();
+  const std::size_t used = parse(buffer_);
+  buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(used));
 }
 
-void FrameDecoder::parse() {
+std::size_t FrameDecoder::parse(std::span<const std::uint8_t> bytes) {
   std::size_t offset = 0;
-  while (buffer_.size() - offset >= kHeaderSize) {
-    const std::uint8_t* h = buffer_.data() + offset;
+  while (bytes.size() - offset >= kHeaderSize) {
+    const std::uint8_t* h = bytes.data() + offset;
     if (get32(h) != kMagic)
       throw ProtocolError("garbled frame (bad magic number): not a Systole peer, or the stream "
                           "lost its framing");
@@ -44,7 +52,7 @@ void FrameDecoder::parse() {
     if (sequence != expectedSequence_)
       throw ProtocolError("out-of-order frame: sequence " + std::to_string(sequence) +
                           ", expected " + std::to_string(expectedSequence_));
-    if (buffer_.size() - offset < kHeaderSize + length) break; // wait for the rest
+    if (bytes.size() - offset < kHeaderSize + length) break; // wait for the rest
     Frame frame;
     frame.type = static_cast<MessageType>(type);
     frame.payload.assign(h + kHeaderSize, h + kHeaderSize + length);
@@ -52,7 +60,7 @@ void FrameDecoder::parse() {
     ++expectedSequence_;
     offset += kHeaderSize + length;
   }
-  buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(offset));
+  return offset;
 }
 
 std::optional<Frame> FrameDecoder::next() {

@@ -25,7 +25,8 @@ public:
   std::size_t pending() const { return buffer_.size(); }
 
 private:
-  void parse();
+  /// Takes every complete frame from the start of `bytes`; returns the bytes used.
+  std::size_t parse(std::span<const std::uint8_t> bytes);
 
   std::size_t maxPayload_;
   std::vector<std::uint8_t> buffer_;

@@ -15,6 +15,9 @@ ByteReader readerFor(const Frame& frame, MessageType expected) {
 }
 
 void putBlocks(ByteWriter& w, const std::vector<DataBlock>& blocks) {
+  std::size_t size = 4;
+  for (const auto& b : blocks) size += 24 + b.mesh.size() + b.data.size() + 8 * b.values.size();
+  w.reserve(size);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(blocks.size()));
   for (const auto& b : blocks) {
     w.putString(b.mesh);

@@ -55,10 +55,13 @@ void TcpChannel::send(const protocol::Frame& frame) {
                                   " bytes, over the frame limit of " +
                                   std::to_string(options_.maxPayload) +
                                   "; raise coupler.max-frame-mib");
-  asio::post(socket_.get_executor(), [self = shared_from_this(), frame] {
+  // Encoded here (one copy of the payload), numbered on the io thread, where the order is kept.
+  auto bytes = std::make_shared<std::vector<std::uint8_t>>(
+      protocol::encodeFrame(frame, 0, options_.maxPayload));
+  asio::post(socket_.get_executor(), [self = shared_from_this(), bytes] {
     if (self->done_ || self->closing_) return;
-    self->writeQueue_.push_back(protocol::encodeFrame(frame, self->sendSequence_++,
-                                                      self->options_.maxPayload));
+    protocol::setSequence(*bytes, self->sendSequence_++);
+    self->writeQueue_.push_back(std::move(*bytes));
     self->writeNext();
   });
 }

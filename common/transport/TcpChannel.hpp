@@ -3,6 +3,7 @@
 // methods only post to it. Lifetime: shared_ptr, kept alive by its pending handlers.
 #include "Channel.hpp"
 #include "Inbox.hpp"
+#include "Listener.hpp"
 #include "../protocol/FrameDecoder.hpp"
 
 #include <boost/asio/ip/tcp.hpp>
@@ -45,14 +46,14 @@ private:
 };
 
 /// Accepts connections on a TCP address and announces each as a Connected event.
-class TcpListener {
+class TcpListener : public Listener {
 public:
   TcpListener(boost::asio::io_context& io, const std::string& address, Inbox& inbox,
               ChannelOptions options);
-  ~TcpListener();
+  ~TcpListener() override;
   /// The bound address, with the actual port when the scene asked for port 0.
-  std::string address() const;
-  void stop();
+  std::string address() const override;
+  void stop() override;
 
 private:
   void acceptNext();

@@ -42,7 +42,9 @@ struct TimeSettings {
 };
 
 struct CouplerSettings {
-  std::string listen = "tcp://127.0.0.1:0"; ///< tcp://HOST:PORT (port 0: any free port)
+  /// tcp://HOST:PORT (port 0: any free port), or `mpi-port`: an MPI port opened by the coupler
+  /// (MPI_Open_port), found through an ompi-server the coupler starts in the run directory.
+  std::string listen = "tcp://127.0.0.1:0";
   double connectTimeout = 30.0;  ///< [s] wait for all participants at start
   double peerTimeout = 60.0;     ///< [s] silence (no frame, not even a heartbeat) that counts as lost
   double heartbeat = 1.0;        ///< [s] heartbeat period, < peerTimeout / 2
@@ -56,6 +58,9 @@ struct ParticipantSettings {
   std::vector<std::string> meshes; ///< meshes this participant provides (`mesh:` or `meshes:`)
   /// Command-line arguments; {scene} and {participant} are substituted.
   std::vector<std::string> args = {"--scene", "{scene}", "--participant", "{participant}"};
+  /// MPI ranks: 1 starts the solver directly; N > 1 starts it under `mpirun -np N`, and each
+  /// rank registers its part of the interface mesh (concatenated in rank order by the coupler).
+  int ranks = 1;
   int line = 0; ///< line of the participant's key, for messages
 };
 

@@ -114,7 +114,7 @@ bool isListenAddress(const std::string& text) {
 void loadCoupler(const Settings& coupler, CouplerSettings& out) {
   const Settings listen = coupler.child("listen");
   out.listen = listen.string(out.listen);
-  if (listen.isScalar() && !isListenAddress(out.listen)) {
+  if (listen.isScalar() && out.listen != "mpi-port" && !isListenAddress(out.listen)) {
     listen.error("expected tcp://HOST:PORT with PORT in 0..65535 (e.g. tcp://127.0.0.1:0 for any "
                  "free port), got '" + out.listen + "'");
   }
@@ -203,6 +203,7 @@ void loadParticipants(const Settings& participants, Scene& scene) {
       loadMeshes(p, out, owners);
       const Settings args = p.child("args");
       if (args.present()) out.args = args.strings();
+      out.ranks = static_cast<int>(p.integer("ranks", out.ranks, Range::between(1, 4096)));
       // The solver validates its own settings; here they only need to be a mapping.
       const Settings settings = p.child("settings");
       if (settings.present() && !settings.isMap()) {

@@ -8,6 +8,8 @@
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "common/transport/IoThread.hpp"
+#include "common/transport/MpiPortChannel.hpp"
+#include "common/transport/OmpiServer.hpp"
 #include "common/transport/TcpChannel.hpp"
 
 #include <chrono>
@@ -15,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sys/stat.h>
 
 namespace systole::daemon {
@@ -109,7 +112,23 @@ int Coupler::run() {
   options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
   options.heartbeat = scene_.coupler.heartbeat;
   options.peerTimeout = scene_.coupler.peerTimeout;
-  transport::TcpListener listener(io.context(), scene_.coupler.listen, inbox, options);
+  // mpi-port: the rendezvous server first (MPI_Init reads its URI), then the port.
+  std::optional<transport::OmpiServer> ompiServer;
+  std::unique_ptr<transport::Listener> listenerPtr;
+  if (scene_.coupler.listen == "mpi-port") {
+    int ranks = 0;
+    for (const auto& [name, p] : scene_.participants) ranks += p.ranks;
+    if (!std::getenv("OMPI_MCA_pmix_server_uri")) {
+      const std::string uri = transport::ompiServerUriPath(outDir);
+      ompiServer.emplace(uri, outDir + "/.systole/ompi-server.log", 10.0);
+      transport::useOmpiServer(uri);
+    }
+    listenerPtr = std::make_unique<transport::MpiPortListener>(inbox, options, ranks);
+  } else {
+    listenerPtr = std::make_unique<transport::TcpListener>(io.context(), scene_.coupler.listen,
+                                                           inbox, options);
+  }
+  transport::Listener& listener = *listenerPtr;
 
   AddressFile addressFile;
   {
@@ -129,7 +148,7 @@ int Coupler::run() {
   log::info("scene '", scene_.name, "': listening on ", listener.address(), ", waiting for ",
             scene_.participants.size(), " participants");
 
-  ParticipantHub hub(scene_, token_, inbox);
+  ParticipantHub hub(scene_, token_, inbox, &listener);
   try {
     hub.gather(scene_.coupler.connectTimeout);
     auto data = buildData(scene_, hub);

@@ -52,7 +52,9 @@ TEST_CASE("participant names and meshes are checked against the scene", "[adapte
   CHECK(p.getDataDimensions("Fluid-Nodes", "Force") == 3);
   CHECK_THROWS_WITH(p.getDataDimensions("Fluid-Nodes", "Pressure"),
                     Catch::Contains("does not write or read 'Pressure'"));
-  CHECK_THROWS_WITH(Participant("Fluid", scene, 1, 2), Catch::Contains("1 rank per participant"));
+  // The scene gives Fluid 1 rank (participants.Fluid.ranks, default): rank 1 of 2 is refused.
+  CHECK_THROWS_WITH(Participant("Fluid", scene, 1, 2),
+                    Catch::Contains("gives it 1 rank(s) (participants.Fluid.ranks)"));
 }
 
 TEST_CASE("buffer sizes and values are checked with the expected size in the message", "[adapter]") {

@@ -1,13 +1,14 @@
 // The C++ and the C solver dummies coupled through the launcher and the real coupler.
-#include "support/Processes.hpp"
+#include "support/Transport.hpp"
 
 #include <fstream>
 
 using namespace systole::test;
 
-TEST_CASE("solver dummies C++ <-> C couple implicitly through `systole run`", "[integration]") {
-  const std::string out = freshDir("dummies");
-  auto run = runToEnd(bin("systole"), {"run", source("configs/solverdummies.yaml")},
+TEST_CASE("solver dummies C++ <-> C couple implicitly through `systole run`",
+          "[integration][transport]") {
+  const std::string out = freshDir(overMpiPort() ? "dummies-mpi" : "dummies");
+  auto run = runToEnd(bin("systole"), {"run", sceneFor(source("configs/solverdummies.yaml"), out)},
                       {{"SYSTOLE_OUTPUT_DIR", out}}, 60);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

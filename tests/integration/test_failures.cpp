@@ -1,7 +1,7 @@
 // Failure paths with real processes: a participant that dies, a malformed scene, a wrong token,
 // garbage on the coupler's port, participants that never come. Each must end with a clear
 // message and a non-zero exit, never a hang.
-#include "support/Processes.hpp"
+#include "support/Transport.hpp"
 #include "common/protocol/Messages.hpp"
 
 #include <fstream>
@@ -15,6 +15,8 @@ namespace launcher = systole::launcher;
 
 namespace {
 launcher::Environment envFor(const std::string& out) { return {{"SYSTOLE_OUTPUT_DIR", out}}; }
+/// A directory per test and transport, so the TCP and mpi-port variants may run in parallel.
+std::string dirFor(const std::string& name) { return freshDir(overMpiPort() ? name + "-mpi" : name); }
 
 std::vector<std::string> participantArgs(const std::string& scene, const std::string& name) {
   return {"--scene", scene, "--participant", name};
@@ -22,9 +24,9 @@ std::vector<std::string> participantArgs(const std::string& scene, const std::st
 } // namespace
 
 TEST_CASE("a participant killed mid-run: everyone exits non-zero within 5 s, naming it",
-          "[integration][failure]") {
-  const std::string scene = source("tests/integration/scenes/dummies-crash.yaml");
-  const std::string out = freshDir("crash");
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("crash");
+  const std::string scene = sceneFor(source("tests/integration/scenes/dummies-crash.yaml"), out);
   Running coupler(bin("systole-coupler"), {scene}, envFor(out));
   coupler.waitForLine("@systole listening ", 10);
   Running cpp(bin("systole-dummy-cpp"),
@@ -46,9 +48,10 @@ TEST_CASE("a participant killed mid-run: everyone exits non-zero within 5 s, nam
 }
 
 TEST_CASE("a participant killed mid-run under the launcher: non-zero exit, message names it",
-          "[integration][failure]") {
-  const std::string out = freshDir("crash-launcher");
-  auto run = runToEnd(bin("systole"), {"run", source("tests/integration/scenes/dummies-crash.yaml")},
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("crash-launcher");
+  auto run = runToEnd(bin("systole"),
+                      {"run", sceneFor(source("tests/integration/scenes/dummies-crash.yaml"), out)},
                       envFor(out), 30);
   CHECK_FALSE(run.status.success());
   CHECK_THAT(run.out + run.err, Catch::Contains("DummyCpp") && Catch::Contains("window 4"));
@@ -69,16 +72,18 @@ TEST_CASE("a malformed scene: exit code 2 and the message has file and line",
   }
 }
 
-TEST_CASE("a wrong run token is refused and the coupler keeps waiting", "[integration][failure]") {
-  const std::string scene = source("configs/solverdummies.yaml");
-  const std::string out = freshDir("token");
+TEST_CASE("a wrong run token is refused and the coupler keeps waiting",
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("token");
+  const std::string scene = sceneFor(source("configs/solverdummies.yaml"), out);
   auto env = envFor(out);
   env.push_back({"SYSTOLE_TOKEN", "right-token"});
   Running coupler(bin("systole-coupler"), {scene}, env);
   const std::string address = coupler.waitForLine("@systole listening ", 10);
 
   auto intruder = runToEnd(bin("systole-dummy-c"), participantArgs(scene, "DummyC"),
-                           {{"SYSTOLE_COUPLER", address}, {"SYSTOLE_TOKEN", "wrong-token"}}, 20);
+                           {{"SYSTOLE_COUPLER", address}, {"SYSTOLE_TOKEN", "wrong-token"},
+                            {"SYSTOLE_OUTPUT_DIR", out}}, 20);
   CHECK(intruder.status == launcher::ExitStatus::exited(1));
   CHECK_THAT(intruder.err, Catch::Contains("refused") && Catch::Contains("wrong run token"));
 
@@ -129,10 +134,11 @@ TEST_CASE("garbage, truncated and oversized frames close only that connection",
 }
 
 TEST_CASE("participants that never come: the coupler names them after connect-timeout",
-          "[integration][failure]") {
-  const std::string out = freshDir("never");
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("never");
   const std::string scene = out + "/scene.yaml";
-  std::ofstream(scene) << "scene: lonely\ntime: {window: 1, end: 1}\ncoupler: {connect-timeout: 1}\n"
+  std::ofstream(scene) << "scene: lonely\ntime: {window: 1, end: 1}\ncoupler: {connect-timeout: 1"
+                       << (overMpiPort() ? ", listen: mpi-port" : "") << "}\n"
                           "participants:\n  A: {solver: a, mesh: MA}\n  B: {solver: b, mesh: MB}\n"
                           "coupling:\n  scheme: serial-explicit\n  order: [A, B]\n  exchange:\n"
                           "    - {data: Pressure, from: A, to: B}\n";
@@ -143,9 +149,9 @@ TEST_CASE("participants that never come: the coupler names them after connect-ti
 }
 
 TEST_CASE("the coupler killed mid-run: every participant exits non-zero within 5 s",
-          "[integration][failure]") {
-  const std::string scene = source("tests/integration/scenes/dummies-slow.yaml");
-  const std::string out = freshDir("coupler-killed");
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("coupler-killed");
+  const std::string scene = sceneFor(source("tests/integration/scenes/dummies-slow.yaml"), out);
   Running coupler(bin("systole-coupler"), {scene}, envFor(out));
   coupler.waitForLine("@systole listening ", 10);
   Running cpp(bin("systole-dummy-cpp"),
@@ -163,9 +169,9 @@ TEST_CASE("the coupler killed mid-run: every participant exits non-zero within 5
 }
 
 TEST_CASE("a frozen participant is detected by its silent heartbeat within peer-timeout",
-          "[integration][failure]") {
-  const std::string scene = source("tests/integration/scenes/dummies-slow.yaml");
-  const std::string out = freshDir("frozen");
+          "[integration][failure][transport]") {
+  const std::string out = dirFor("frozen");
+  const std::string scene = sceneFor(source("tests/integration/scenes/dummies-slow.yaml"), out);
   Running coupler(bin("systole-coupler"), {scene}, envFor(out));
   coupler.waitForLine("@systole listening ", 10);
   Running cpp(bin("systole-dummy-cpp"),

@@ -1,7 +1,7 @@
 // systole-rigid coupled implicitly (through `systole run` and the real coupler) with a pressure
 // dummy whose load depends analytically on the plate angle: the plate must settle at the analytic
 // coupled equilibrium, every window converged.
-#include "support/Processes.hpp"
+#include "support/Transport.hpp"
 #include "common/yaml/Settings.hpp"
 
 #include <cmath>
@@ -44,9 +44,9 @@ double analyticEquilibrium(const std::string& scenePath) {
 } // namespace
 
 TEST_CASE("rigid hinged plate couples implicitly and settles at the analytic equilibrium",
-          "[integration][rigid]") {
-  const std::string scene = source("tests/integration/scenes/rigid-hinged-plate-coupled.yaml");
-  const std::string out = freshDir("rigid-coupled");
+          "[integration][rigid][transport]") {
+  const std::string out = freshDir(overMpiPort() ? "rigid-coupled-mpi" : "rigid-coupled");
+  const std::string scene = sceneFor(source("tests/integration/scenes/rigid-hinged-plate-coupled.yaml"), out);
   auto check = runToEnd(bin("systole"), {"check", scene}, {}, 30);
   INFO(check.out << check.err);
   REQUIRE(check.status.success());

@@ -1,6 +1,7 @@
 // The 1D elastic tube coupled end to end (launcher, coupler, systole-fluid tube-1d,
 // systole-solid tube-wall-1d) against the monolithic solver of the same discrete equations.
-#include "support/Processes.hpp"
+#include "support/Csv.hpp"
+#include "support/Transport.hpp"
 #include "fluid-solver/model/MonolithicTube1d.hpp"
 #include "fluid-solver/model/Tube1d.hpp"
 #include "fluid-solver/model/Tube1dSettings.hpp"
@@ -13,24 +14,6 @@
 using namespace systole::test;
 
 namespace {
-
-/// Rows of a watch-point CSV: column name -> values per window.
-std::map<std::string, std::vector<double>> readCsv(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t i = 0; std::getline(row, cell, ','); ++i) columns[names.at(i)].push_back(std::stod(cell));
-  }
-  return columns;
-}
 
 struct Deviation {
   double pressure = 0.0; ///< max |p - p_ref| / max |p_ref - p0| over windows and watch points
@@ -123,9 +106,9 @@ std::vector<systole::fluid::TubeSnapshot> runStaggered(const std::string& scene,
 }
 
 TEST_CASE("tube-1d serial-explicit: the staggered scheme exactly, and near the monolithic reference",
-          "[integration][tube]") {
-  const std::string out = freshDir("tube-explicit");
-  const std::string scene = source("tests/integration/scenes/tube-explicit.yaml");
+          "[integration][tube][transport]") {
+  const std::string out = freshDir(overMpiPort() ? "tube-explicit-mpi" : "tube-explicit");
+  const std::string scene = sceneFor(source("tests/integration/scenes/tube-explicit.yaml"), out);
   auto run = runToEnd(bin("systole"), {"run", scene}, {{"SYSTOLE_OUTPUT_DIR", out}}, 120);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

@@ -1,0 +1,175 @@
+#include "Exchange.hpp"
+
+#include "common/protocol/Messages.hpp"
+#include "common/transport/IoThread.hpp"
+#include "common/transport/MpiEngine.hpp"
+#include "common/transport/MpiPortChannel.hpp"
+#include "common/transport/TcpChannel.hpp"
+
+#include <boost/asio/read.hpp>
+#include <boost/asio/write.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace systole::bench {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+protocol::DataBlock block(std::size_t vertices) {
+  protocol::DataBlock b{"Mesh", "Displacement", 3, std::vector<double>(3 * vertices)};
+  for (std::size_t i = 0; i < b.values.size(); ++i) b.values[i] = 1e-3 * static_cast<double>(i);
+  return b;
+}
+
+transport::Event next(transport::Inbox& inbox) {
+  auto e = inbox.pop(Clock::now() + std::chrono::seconds(60));
+  if (!e || e->kind != transport::Event::Kind::Frame)
+    throw std::runtime_error("bench: exchange failed: " + (e ? e->message : std::string("timeout")));
+  return std::move(*e);
+}
+
+/// The coupler end: answer every Advance with a Step carrying the same values, like a coupler
+/// whose mapping is the identity. Stops at Finalize.
+void echo(transport::Inbox& inbox, transport::Channel& channel) {
+  while (true) {
+    transport::Event e = next(inbox);
+    if (e.frame.type == protocol::MessageType::Finalize) return;
+    protocol::Advance advance = protocol::decodeAdvance(e.frame);
+    protocol::Step step;
+    step.window = advance.window;
+    step.data = std::move(advance.data);
+    channel.send(protocol::encode(step));
+  }
+}
+
+/// The participant end: `repeat` timed Advance/Step round trips.
+double exchange(transport::Inbox& inbox, transport::Channel& channel, std::size_t vertices, int repeat) {
+  std::vector<double> times;
+  const protocol::DataBlock data = block(vertices);
+  for (int k = 0; k < repeat + 1; ++k) {
+    const auto start = Clock::now();
+    protocol::Advance advance;
+    advance.window = k;
+    advance.data.push_back(data);
+    channel.send(protocol::encode(advance));
+    protocol::Step step = protocol::decodeStep(next(inbox).frame);
+    if (step.data.size() != 1 || step.data[0].values.size() != data.values.size())
+      throw std::runtime_error("bench: wrong echo");
+    if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  channel.send(protocol::encodeEmpty(protocol::MessageType::Finalize));
+  return median(times);
+}
+
+} // namespace
+
+Timing timeTcp(std::size_t vertices, int repeat) {
+  Timing t;
+  const std::size_t bytes = 3 * vertices * sizeof(double);
+  { // raw: a plain blocking socket ping-pong
+    asio::io_context io;
+    tcp::acceptor acceptor(io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+    std::thread server([&] {
+      tcp::socket s = acceptor.accept();
+      s.set_option(tcp::no_delay(true));
+      std::vector<char> buffer(bytes);
+      for (int k = 0; k < repeat + 1; ++k) {
+        asio::read(s, asio::buffer(buffer));
+        asio::write(s, asio::buffer(buffer));
+      }
+    });
+    tcp::socket c(io);
+    c.connect(acceptor.local_endpoint());
+    c.set_option(tcp::no_delay(true));
+    std::vector<char> buffer(bytes, 1);
+    std::vector<double> times;
+    for (int k = 0; k < repeat + 1; ++k) {
+      const auto start = Clock::now();
+      asio::write(c, asio::buffer(buffer));
+      asio::read(c, asio::buffer(buffer));
+      if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    server.join();
+    t.raw = median(times);
+  }
+  { // the coupling channel: frames, encode/decode, its own I/O threads (one per end, as in two processes)
+    transport::ChannelOptions options;
+    transport::IoThread couplerIo, participantIo;
+    transport::Inbox couplerInbox, participantInbox;
+    transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
+    auto channel = transport::connectTcp(participantIo.context(), listener.address(), participantInbox,
+                                         options, 10);
+    auto connected = couplerInbox.pop(Clock::now() + std::chrono::seconds(10));
+    if (!connected || !connected->channel) throw std::runtime_error("bench: no TCP connection");
+    std::thread coupler([&] { echo(couplerInbox, *connected->channel); });
+    t.coupler = exchange(participantInbox, *channel, vertices, repeat);
+    coupler.join();
+    channel->close();
+    connected->channel->close();
+    listener.stop();
+  }
+  return t;
+}
+
+Timing timeMpi(std::size_t vertices, int repeat) {
+  transport::MpiEngine::instance(); // MPI at MULTIPLE, before any MPI call
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int bytes = static_cast<int>(3 * vertices * sizeof(double));
+  Timing t;
+  { // raw: plain MPI_Send/MPI_Recv ping-pong
+    std::vector<char> buffer(static_cast<std::size_t>(bytes), 1);
+    std::vector<double> times;
+    MPI_Barrier(MPI_COMM_WORLD);
+    for (int k = 0; k < repeat + 1; ++k) {
+      const auto start = Clock::now();
+      if (rank == 1) {
+        MPI_Send(buffer.data(), bytes, MPI_BYTE, 0, 1, MPI_COMM_WORLD);
+        MPI_Recv(buffer.data(), bytes, MPI_BYTE, 0, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      } else {
+        MPI_Recv(buffer.data(), bytes, MPI_BYTE, 1, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Send(buffer.data(), bytes, MPI_BYTE, 1, 1, MPI_COMM_WORLD);
+      }
+      if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    t.raw = median(times);
+  }
+  { // the coupling channel over a port (accept on rank 0, connect on rank 1)
+    transport::ChannelOptions options;
+    transport::Inbox inbox;
+    char port[MPI_MAX_PORT_NAME] = {};
+    if (rank == 0) {
+      transport::MpiPortListener listener(inbox, options, 1);
+      const std::string address = listener.address();
+      std::snprintf(port, sizeof port, "%s", address.c_str());
+      MPI_Send(port, MPI_MAX_PORT_NAME, MPI_CHAR, 1, 2, MPI_COMM_WORLD);
+      auto connected = inbox.pop(Clock::now() + std::chrono::seconds(30));
+      if (!connected || !connected->channel) throw std::runtime_error("bench: no MPI connection");
+      echo(inbox, *connected->channel);
+      connected->channel->close();
+      listener.stop();
+    } else {
+      MPI_Recv(port, MPI_MAX_PORT_NAME, MPI_CHAR, 0, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      auto channel = transport::connectMpiPort(port, inbox, options, 30);
+      t.coupler = exchange(inbox, *channel, vertices, repeat);
+      channel->close();
+    }
+  }
+  if (rank == 0) t = Timing{};
+  return t;
+}
+
+} // namespace systole::bench

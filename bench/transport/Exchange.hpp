@@ -1,0 +1,23 @@
+#pragma once
+// The timed exchanges of bench/transport. An "exchange" is what one coupling iteration moves for
+// one participant: an Advance with one vector block of n vertices (3 doubles each) to the
+// coupler, and a Step with a block of the same size back. The raw baselines move the same bytes
+// the same way (there and back) with nothing but the transport.
+#include <cstddef>
+
+namespace systole::bench {
+
+/// Seconds per exchange (median of `repeat`).
+struct Timing {
+  double raw = 0.0;
+  double coupler = 0.0;
+};
+
+/// Both ends in this process, on two threads, over 127.0.0.1.
+Timing timeTcp(std::size_t vertices, int repeat);
+
+/// Runs on 2 MPI ranks (one job): rank 0 is the coupler end, rank 1 the participant. Returns the
+/// timing on rank 1 (zeros on rank 0).
+Timing timeMpi(std::size_t vertices, int repeat);
+
+} // namespace systole::bench
