@@ -1,17 +1,25 @@
-// systole-solid: the tube wall of the 1D elastic-tube benchmark as a coupled participant.
+// systole-solid: the solid participant.
 //
-//   systole-solid --scene FILE --participant NAME [--check]
+//   systole-solid --scene FILE --participant NAME [--check]     coupled run (or check the scene)
+//   systole-solid --standalone FILE [--participant NAME] [--output DIR]
+//                                                               solid-fe alone, prescribed loads
+// Under mpirun -np N, solid-fe partitions its cells over the N ranks (linear-solver: petsc).
 //
-// Reads Pressure on its mesh, writes CrossSectionLength (the cross-section area a(p) of the tube
-// law, despite the preCICE-inherited name). --check validates this participant's part of the scene
-// and exits. Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error.
-//
-// The wall's vertices are (x_i, r0, 0) listed outlet first: the fluid lists the same x in the
-// opposite order on the axis, so the two meshes never match index by index and the coupler's
-// nearest-neighbor mapping has real work to do.
+// Models (participants.NAME.model):
+//  - tube-wall-1d: the tube wall of the 1D elastic-tube benchmark. Reads Pressure, writes
+//    CrossSectionLength (the cross-section area a(p) of the tube law, despite the
+//    preCICE-inherited name). The wall's vertices are (x_i, r0, 0) listed outlet first: the fluid
+//    lists the same x in the opposite order, so the coupler's mapping has real work to do.
+//  - solid-fe: nonlinear finite elements on a gmsh mesh (solid-solver/fe). Coupled, its vertices
+//    are the nodes of the `interface` group; it reads Pressure or Traction there and writes
+//    Displacement. Implicit coupling checkpoints the full state (u, v, a, t).
+// --standalone runs solid-fe with the loads of its settings (participant defaults to "Solid").
+// Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error.
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "common/yaml/SceneParticipant.hpp"
+#include "common/fem/PetscSession.hpp"
+#include "solid-solver/fe/SolidFeCase.hpp"
 #include "solid-solver/model/TubeWall1d.hpp"
 #include "systole/Participant.hpp"
 
@@ -21,9 +29,13 @@
 
 namespace {
 
+constexpr const char* usage =
+    "usage: systole-solid --scene FILE --participant NAME [--check] | --standalone FILE "
+    "[--participant NAME] [--output DIR]";
+
 struct CommandLine {
-  std::string scene, participant;
-  bool check = false;
+  std::string scene, participant, output;
+  bool check = false, standalone = false;
 };
 
 CommandLine parse(int argc, char** argv) {
@@ -32,21 +44,22 @@ CommandLine parse(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--check") {
       result.check = true;
-    } else if ((arg == "--scene" || arg == "--participant") && i + 1 < argc) {
-      (arg == "--scene" ? result.scene : result.participant) = argv[++i];
+    } else if (arg == "--output" && i + 1 < argc) {
+      result.output = argv[++i];
+    } else if ((arg == "--scene" || arg == "--participant" || arg == "--standalone") && i + 1 < argc) {
+      (arg == "--participant" ? result.participant : result.scene) = argv[++i];
+      result.standalone = result.standalone || arg == "--standalone";
     } else {
-      throw systole::ConfigError(
-          "unknown or incomplete argument '" + arg +
-          "'; usage: systole-solid --scene FILE --participant NAME [--check]");
+      throw systole::ConfigError("unknown or incomplete argument '" + arg + "'; " + usage);
     }
   }
-  if (result.scene.empty() || result.participant.empty())
-    throw systole::ConfigError("usage: systole-solid --scene FILE --participant NAME [--check]");
+  if (result.standalone && result.participant.empty()) result.participant = "Solid";
+  if (result.scene.empty() || result.participant.empty()) throw systole::ConfigError(usage);
   return result;
 }
 
-void run(const CommandLine& args, const std::string& meshName,
-         const systole::solid::TubeWall1dSettings& settings) {
+void runTubeWall(const CommandLine& args, const std::string& meshName,
+                 const systole::solid::TubeWall1dSettings& settings) {
   const systole::solid::TubeWall1d wall(settings);
   const int n = wall.vertexCount();
   const std::vector<double> x = wall.vertexPositions();
@@ -85,6 +98,67 @@ void run(const CommandLine& args, const std::string& meshName,
   participant.finalize();
 }
 
+// Coupled solid-fe: interface nodes are the coupling vertices.
+void runSolidFe(const CommandLine& args, const std::string& meshName,
+                const systole::solid::SolidFeSettings& settings) {
+  using namespace systole;
+  if (settings.interfaceGroup.empty())
+    throw ConfigError(args.scene + ": participants." + args.participant +
+                      ".settings.interface: name the boundary group coupled to the fluid");
+  solid::SolidFeCase problem(settings);
+  auto& model = problem.model();
+  auto& integrator = problem.integrator();
+  const int dim = model.dimension();
+  const bool pressure = settings.readData == "Pressure";
+  const int load = model.addSurfaceLoad(settings.interfaceGroup, pressure,
+                                        !settings.material.geometricallyLinear(),
+                                        std::vector<double>(pressure ? 1 : dim, 0.0));
+  const std::vector<int> nodes = model.surfaceLoad(load).nodes;
+  const int n = static_cast<int>(nodes.size());
+  std::vector<double> coordinates(3 * n);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) coordinates[3 * i + k] = model.mesh().coordinates[3 * nodes[i] + k];
+
+  Participant participant(args.participant, args.scene);
+  std::vector<VertexID> ids(n);
+  participant.setMeshVertices(meshName, coordinates, ids);
+  const int readDim = participant.getDataDimensions(meshName, settings.readData);
+  const int writeDim = participant.getDataDimensions(meshName, "Displacement");
+  if (!pressure && readDim < dim)
+    throw ConfigError(args.scene + ": Traction must have " + std::to_string(dim) + " components");
+  std::vector<double> readValues(static_cast<std::size_t>(n) * readDim, 0.0);
+  std::vector<double> displacement(static_cast<std::size_t>(n) * writeDim, 0.0);
+  auto gatherDisplacement = [&](const Eigen::VectorXd& u, std::vector<double>& out) {
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < writeDim; ++k) out[i * writeDim + k] = k < dim ? u[nodes[i] * dim + k] : 0.0;
+  };
+  if (participant.requiresInitialData()) participant.writeData(meshName, "Displacement", ids, displacement);
+  participant.initialize();
+
+  solid::SolidState checkpoint = integrator.state();
+  int output = 0;
+  problem.writeOutput(output);
+  while (participant.isCouplingOngoing()) {
+    if (participant.requiresWritingCheckpoint()) checkpoint = integrator.state();
+    const double dt = participant.getMaxTimeStepSize();
+    participant.readData(meshName, settings.readData, ids, dt, readValues);
+    auto& values = model.surfaceLoad(load).values;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < (pressure ? 1 : dim); ++k)
+        values[i * (pressure ? 1 : dim) + k] = readValues[i * readDim + k];
+    integrator.step(dt);
+    gatherDisplacement(integrator.state().u, displacement);
+    participant.writeData(meshName, "Displacement", ids, displacement);
+    participant.advance(dt);
+    if (participant.requiresReadingCheckpoint()) {
+      integrator.restore(checkpoint);
+    } else if (participant.isTimeWindowComplete()) {
+      problem.writeOutput(++output);
+    }
+  }
+  participant.finalize();
+}
+
 // A ConfigError may carry several problems, one per line: log each as its own line.
 void logLines(const std::string& text) {
   std::istringstream lines(text);
@@ -98,11 +172,24 @@ int main(int argc, char** argv) {
     const CommandLine args = parse(argc, argv);
     systole::log::setTag(args.participant + ":0");
     const auto scene = systole::yaml::Settings::loadFile(args.scene);
-    // The mesh name is all this needs beyond the settings; fromScene throws every problem found.
     const auto entry = systole::findSceneParticipant(scene, args.participant);
+    if (entry.model == "solid-fe" || args.standalone) {
+      systole::log::setTag(args.participant + ":" + std::to_string(systole::fem::worldRank()));
+      auto settings = systole::solid::SolidFeSettings::fromScene(scene, args.participant);
+      if (!args.output.empty()) settings.outputDir = args.output;
+      if (args.check) return 0;
+      if (args.standalone) {
+        systole::solid::SolidFeCase problem(settings);
+        systole::solid::runStandalone(problem);
+      } else {
+        runSolidFe(args, entry.mesh, settings);
+      }
+      return 0;
+    }
+    // The mesh name is all this needs beyond the settings; fromScene throws every problem found.
     const auto settings = systole::solid::TubeWall1dSettings::fromScene(scene, args.participant);
     if (args.check) return 0;
-    run(args, entry.mesh, settings);
+    runTubeWall(args, entry.mesh, settings);
     return 0;
   } catch (const systole::ConfigError& e) {
     logLines(e.what());

@@ -1,0 +1,53 @@
+#pragma once
+// A square sparse matrix in compressed rows, with its pattern built once from the mesh
+// connectivity (every pair of dofs that share a cell), so assembly never allocates. Dofs are
+// numbered node-major: dof = node × dofsPerNode + component.
+#include "common/fem/Mesh.hpp"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <vector>
+
+namespace systole::fem {
+
+struct SparsityPattern {
+  int rows = 0;
+  std::vector<int> rowStart; ///< size rows+1
+  std::vector<int> columns;  ///< sorted within each row
+  int nonZeros() const { return static_cast<int>(columns.size()); }
+  /// Position of (row, col) in columns/values; -1 when not in the pattern.
+  int find(int row, int col) const;
+
+  /// The pattern of every dof pair that shares a cell of `blocks`.
+  static std::shared_ptr<const SparsityPattern> fromCells(int nodeCount,
+                                                          const std::vector<CellBlock>& blocks,
+                                                          int dofsPerNode);
+};
+
+class SparseMatrix {
+public:
+  explicit SparseMatrix(std::shared_ptr<const SparsityPattern> pattern);
+  const SparsityPattern& pattern() const { return *pattern_; }
+  const std::shared_ptr<const SparsityPattern>& sharedPattern() const { return pattern_; }
+  int rows() const { return pattern_->rows; }
+  std::vector<double>& values() { return values_; }
+  const std::vector<double>& values() const { return values_; }
+
+  void setZero();
+  /// Adds `value` at (row, col); the entry must be in the pattern (asserted).
+  void add(int row, int col, double value);
+  /// Adds a dense element matrix: K(i,j) goes to (dofs[i], dofs[j]); negative dofs are skipped.
+  void add(const std::vector<int>& dofs, const Eigen::MatrixXd& K);
+  /// y = A x.
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  /// Rows and columns of the dofs with fixed[dof] != 0 become those of the identity, which keeps a
+  /// symmetric matrix symmetric (use with zero increments on those dofs).
+  void constrain(const std::vector<char>& fixed);
+
+private:
+  std::shared_ptr<const SparsityPattern> pattern_;
+  std::vector<double> values_;
+};
+
+} // namespace systole::fem

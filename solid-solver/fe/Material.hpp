@@ -1,0 +1,42 @@
+#pragma once
+// Hyperelastic laws in the total Lagrangian form: second Piola–Kirchhoff stress S(F) and the
+// material tangent ℂ = ∂S/∂E in Voigt notation (engineering shear strains). In 2D the solid is
+// in plane strain: F, S, ℂ are the in-plane components (F33 = 1 makes them exact).
+//  - linear-elastic: small strain, S = λ tr(ε) I + 2με with ε = sym(F) - I (used with the
+//    linearized kinematics of SolidModel);
+//  - saint-venant-kirchhoff: S = λ tr(E) I + 2μE, E = (FᵀF - I)/2;
+//  - neo-hookean (compressible): S = μ(I - C⁻¹) + λ ln(J) C⁻¹.
+#include <Eigen/Dense>
+
+#include <string>
+
+namespace systole::solid {
+
+enum class MaterialLaw { LinearElastic, StVenantKirchhoff, NeoHookean };
+
+struct Material {
+  MaterialLaw law = MaterialLaw::StVenantKirchhoff;
+  double youngModulus = 0; ///< E [Pa]
+  double poisson = 0;      ///< ν [-], -1 < ν < 0.5 (compressible laws)
+  double density = 0;      ///< ρ0 [kg/m³]
+
+  double lambda() const { return youngModulus * poisson / ((1 + poisson) * (1 - 2 * poisson)); }
+  double mu() const { return youngModulus / (2 * (1 + poisson)); }
+  bool geometricallyLinear() const { return law == MaterialLaw::LinearElastic; }
+
+  /// S and the Voigt tangent D at deformation gradient F (dim × dim). Throws DataError when
+  /// det F ≤ 0 for the Neo-Hookean law (an element turned inside out).
+  void evaluate(const Eigen::MatrixXd& F, Eigen::MatrixXd& S, Eigen::MatrixXd& D) const;
+
+  /// Throws ConfigError "<where>: ..." for E ≤ 0, ν outside (-1, 0.5), ρ < 0.
+  void check(const std::string& where) const;
+};
+
+MaterialLaw materialLawFromName(const std::string& name);
+std::string nameOf(MaterialLaw law);
+
+/// Voigt index pairs: 2D (11, 22, 12), 3D (11, 22, 33, 12, 23, 13).
+int voigtSize(int dim);
+std::pair<int, int> voigtPair(int dim, int I);
+
+} // namespace systole::solid

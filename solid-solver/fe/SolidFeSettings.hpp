@@ -1,0 +1,67 @@
+#pragma once
+// The `settings:` of a participant with model solid-fe, read and checked in one place:
+//
+//   settings:
+//     mesh: {file: meshes/solid/x.geo, order: 2, size: 0.004}   # .msh read as is; .geo meshed
+//     material: {law: saint-venant-kirchhoff, young-modulus: 1.4e6, poisson: 0.4, density: 1000}
+//     boundary: [{group: clamp, type: fixed}, {group: sym, type: symmetry}]
+//     loads:
+//       gravity: [0, -2]
+//       surface: [{group: inner, type: pressure, value: 1e5, follower: true},
+//                 {group: tip, type: traction, value: [0, -10]}]
+//     time: {scheme: generalized-alpha, spectral-radius: 0.8}   # static | newmark | generalized-alpha
+//     static: {load-steps: 1}
+//     newton: {max-iterations: 30, residual-tolerance: 1e-8, increment-tolerance: 1e-8}
+//     linear-solver: {type: cholmod, petsc-options: "-ksp_type cg -pc_type hypre"}
+//     interface: interface      # coupling: the boundary group whose nodes are exchanged
+//     read-data: Pressure       # coupling: Pressure (follower) or Traction, read at those nodes
+//     output: {dir: out/x, fields-every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}
+//
+// Paths are relative to the directory the solver runs in (the repository root for scripts/run).
+#include "common/fem/LinearSolver.hpp"
+#include "common/fem/WatchPoints.hpp"
+#include "common/yaml/Settings.hpp"
+#include "solid-solver/fe/Material.hpp"
+#include "solid-solver/fe/TimeIntegrator.hpp"
+
+#include <string>
+#include <vector>
+
+namespace systole::solid {
+
+struct BoundaryCondition {
+  std::string group;
+  std::string type; ///< fixed | symmetry
+};
+
+struct SurfaceLoadSettings {
+  std::string group;
+  bool isPressure = true;
+  bool follower = true;
+  std::vector<double> value;
+};
+
+struct SolidFeSettings {
+  std::string meshFile;
+  int meshOrder = 1;
+  double meshSize = 0;
+  Material material;
+  std::vector<BoundaryCondition> boundary;
+  std::vector<double> gravity;
+  std::vector<SurfaceLoadSettings> surfaceLoads;
+  IntegratorSettings integrator;
+  int loadSteps = 1;
+  std::string interfaceGroup;
+  std::string readData = "Pressure";
+  std::string outputDir;
+  int fieldsEvery = 1;
+  std::vector<fem::WatchPoint> watch;
+  // Standalone runs: the scene's time.window and time.end.
+  double timeStep = 0, endTime = 0;
+
+  /// Reads participants.<participant>.settings and the scene's time section; throws ConfigError
+  /// with every problem found ("<file>:<line>: <key>: ...").
+  static SolidFeSettings fromScene(const yaml::Settings& scene, const std::string& participant);
+};
+
+} // namespace systole::solid

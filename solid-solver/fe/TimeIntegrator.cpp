@@ -1,0 +1,157 @@
+#include "solid-solver/fe/TimeIntegrator.hpp"
+
+#include "common/Error.hpp"
+
+namespace systole::solid {
+
+TimeScheme timeSchemeFromName(const std::string& name) {
+  if (name == "static") return TimeScheme::Static;
+  if (name == "newmark") return TimeScheme::Newmark;
+  if (name == "generalized-alpha") return TimeScheme::GeneralizedAlpha;
+  throw ConfigError("unknown time scheme '" + name + "'; use static, newmark or generalized-alpha");
+}
+
+TimeIntegrator::TimeIntegrator(SolidModel& model, IntegratorSettings settings)
+    : model_(model), settings_(std::move(settings)),
+      solver_(fem::makeLinearSolver(settings_.linearSolver)), K_(model.pattern()), M_(model.pattern()) {
+  const int n = model_.dofCount();
+  state_.u = Eigen::VectorXd::Zero(n); // prescribed values enter at the first solve
+  state_.v = Eigen::VectorXd::Zero(n);
+  state_.a = Eigen::VectorXd::Zero(n);
+}
+
+namespace {
+void zeroFixed(const std::vector<char>& fixed, Eigen::VectorXd& r) {
+  for (Eigen::Index i = 0; i < r.size(); ++i)
+    if (fixed[i]) r[i] = 0;
+}
+} // namespace
+
+NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
+  const auto& fixed = model_.fixed();
+  Eigen::VectorXd fint, fext;
+  double loadNorm = 0;
+  auto evaluate = [&](const Eigen::VectorXd& u, Eigen::VectorXd& R, fem::SparseMatrix* K) {
+    model_.internalForce(u, fint, K);
+    model_.externalForce(u, loadFactor, fext);
+    R = fint - fext;
+    zeroFixed(fixed, R);
+    loadNorm = std::max(loadNorm, fext.norm());
+    if (K) K->constrain(fixed);
+  };
+  // Prescribed values that changed since the last solve enter through a linear predictor
+  // (K Δu = -R - K g on the free dofs, g the jump of the prescribed values), not by moving the
+  // boundary nodes alone, which would invert the boundary cells under large prescribed motion.
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(model_.dofCount());
+  for (int i = 0; i < model_.dofCount(); ++i)
+    if (fixed[i]) g[i] = model_.prescribed()[i] - state_.u[i];
+  if (g.norm() > 0) {
+    Eigen::VectorXd R, Kg, du;
+    model_.internalForce(state_.u, fint, &K_);
+    model_.externalForce(state_.u, loadFactor, fext);
+    K_.multiply(g, Kg);
+    model_.sumOverRanks(Kg); // K is this rank's part
+    R = -(fint - fext) - Kg;
+    zeroFixed(fixed, R);
+    K_.constrain(fixed);
+    solver_->setOperator(K_);
+    solver_->solve(R, du);
+    zeroFixed(fixed, du);
+    state_.u += du + g;
+  }
+  // Force scale for the residual test: the load, or the internal force including the reactions
+  // on fixed dofs (a purely displacement-driven problem has no load).
+  Eigen::VectorXd probe;
+  model_.externalForce(state_.u, loadFactor, probe);
+  zeroFixed(fixed, probe);
+  model_.internalForce(state_.u, fint, nullptr);
+  return solveNewton(evaluate, state_.u, K_, *solver_, settings_.newton,
+                     std::max(probe.norm(), fint.norm()));
+}
+
+NewtonResult TimeIntegrator::solveStaticIncrementally(int steps) {
+  NewtonResult total;
+  for (int s = 1; s <= steps; ++s) {
+    const NewtonResult r = solveStatic(static_cast<double>(s) / steps);
+    total.iterations += r.iterations;
+    total.residual = r.residual;
+    total.converged = r.converged;
+  }
+  return total;
+}
+
+void TimeIntegrator::initialAcceleration() {
+  if (!haveMass_) {
+    model_.massMatrix(M_);
+    haveMass_ = true;
+  }
+  Eigen::VectorXd fint, fext;
+  model_.internalForce(state_.u, fint, nullptr);
+  model_.externalForce(state_.u, 1.0, fext);
+  Eigen::VectorXd r = fext - fint;
+  zeroFixed(model_.fixed(), r);
+  fem::SparseMatrix M = M_;
+  M.constrain(model_.fixed());
+  solver_->setOperator(M);
+  solver_->solve(r, state_.a);
+  haveAcceleration_ = true;
+}
+
+NewtonResult TimeIntegrator::step(double dt) {
+  if (settings_.scheme == TimeScheme::Static) {
+    state_.time += dt;
+    return solveStatic(1.0);
+  }
+  if (!haveAcceleration_) initialAcceleration();
+  double am = 0, af = 0, beta = 0.25, gamma = 0.5;
+  if (settings_.scheme == TimeScheme::GeneralizedAlpha) {
+    const double rho = settings_.spectralRadius;
+    am = (2 * rho - 1) / (rho + 1);
+    af = rho / (rho + 1);
+    gamma = 0.5 - am + af;
+    beta = 0.25 * (1 - am + af) * (1 - am + af);
+  }
+  const auto& fixed = model_.fixed();
+  const SolidState old = state_;
+  // a_{n+1}(u) = (u - u_n - dt v_n)/(β dt²) - (1/2 - β)/β a_n
+  const double c0 = 1 / (beta * dt * dt);
+  Eigen::VectorXd fint, fext, Ma;
+  auto accelerationOf = [&](const Eigen::VectorXd& u) {
+    return Eigen::VectorXd(c0 * (u - old.u - dt * old.v) - (0.5 - beta) / beta * old.a);
+  };
+  double loadNorm = 0;
+  auto evaluate = [&](const Eigen::VectorXd& u, Eigen::VectorXd& R, fem::SparseMatrix* K) {
+    const Eigen::VectorXd aMid = (1 - am) * accelerationOf(u) + am * old.a;
+    const Eigen::VectorXd uMid = (1 - af) * u + af * old.u;
+    model_.internalForce(uMid, fint, K);
+    model_.externalForce(uMid, 1.0, fext);
+    M_.multiply(aMid, Ma);
+    model_.sumOverRanks(Ma); // M is this rank's part
+    R = Ma + fint - fext;
+    zeroFixed(fixed, R);
+    loadNorm = std::max(loadNorm, std::max(fext.norm(), fint.norm()));
+    if (K) {
+      // ∂R/∂u = (1-αm) c0 M + (1-αf) K(uMid): K's pattern is M's.
+      auto& k = K->values();
+      const auto& m = M_.values();
+      for (std::size_t i = 0; i < k.size(); ++i) k[i] = (1 - af) * k[i] + (1 - am) * c0 * m[i];
+      K->constrain(fixed);
+    }
+  };
+  // Predictor: constant velocity; the prescribed dofs keep their values.
+  Eigen::VectorXd u = old.u + dt * old.v;
+  for (int i = 0; i < model_.dofCount(); ++i)
+    if (fixed[i]) u[i] = model_.prescribed()[i];
+  Eigen::VectorXd probe;
+  model_.externalForce(u, 1.0, probe);
+  zeroFixed(fixed, probe);
+  const NewtonResult result =
+      solveNewton(evaluate, u, K_, *solver_, settings_.newton, std::max(probe.norm(), loadNorm));
+  state_.a = accelerationOf(u);
+  state_.v = old.v + dt * ((1 - gamma) * old.a + gamma * state_.a);
+  state_.u = u;
+  state_.time = old.time + dt;
+  return result;
+}
+
+} // namespace systole::solid

@@ -1,0 +1,60 @@
+#pragma once
+// Implicit time integration of M a + f_int(u) = f_ext(t, u) by the generalized-α method of Chung
+// & Hulbert (1993), Newmark's displacement/velocity update with
+//   αm = (2ρ∞ - 1)/(ρ∞ + 1),  αf = ρ∞/(ρ∞ + 1),  γ = 1/2 - αm + αf,  β = (1 - αm + αf)²/4,
+// balance at the intermediate point: M a_{n+1-αm} + f_int(u_{n+1-αf}) = f_ext(u_{n+1-αf}),
+// x_{n+1-α} = (1-α) x_{n+1} + α x_n. Newmark average acceleration is αm = αf = 0, β = 1/4,
+// γ = 1/2 (energy conserving for linear problems). Static: M = 0, one load factor per step.
+#include "solid-solver/fe/Newton.hpp"
+#include "solid-solver/fe/SolidModel.hpp"
+
+#include <memory>
+
+namespace systole::solid {
+
+enum class TimeScheme { Static, Newmark, GeneralizedAlpha };
+
+struct IntegratorSettings {
+  TimeScheme scheme = TimeScheme::Static;
+  double spectralRadius = 1.0; ///< ρ∞ ∈ [0, 1], generalized-α only
+  NewtonSettings newton;
+  fem::LinearSolverOptions linearSolver;
+};
+
+/// Everything needed to repeat a time step exactly (implicit coupling).
+struct SolidState {
+  Eigen::VectorXd u, v, a;
+  double time = 0;
+};
+
+class TimeIntegrator {
+public:
+  /// Borrows `model`; it must outlive the integrator.
+  TimeIntegrator(SolidModel& model, IntegratorSettings settings);
+
+  /// Static equilibrium at load factor `loadFactor` (1 = full load), from the current u.
+  NewtonResult solveStatic(double loadFactor);
+  /// Static solve in `steps` equal load increments (for large deformations).
+  NewtonResult solveStaticIncrementally(int steps);
+  /// One dynamic step of size dt from the current state. Computes a consistent initial
+  /// acceleration M a0 = f_ext - f_int on the first call.
+  NewtonResult step(double dt);
+
+  const SolidState& state() const { return state_; }
+  void restore(const SolidState& state) { state_ = state; }
+  SolidModel& model() { return model_; }
+  const IntegratorSettings& settings() const { return settings_; }
+
+private:
+  void initialAcceleration();
+  SolidModel& model_;
+  IntegratorSettings settings_;
+  std::unique_ptr<fem::LinearSolver> solver_;
+  fem::SparseMatrix K_, M_;
+  bool haveMass_ = false, haveAcceleration_ = false;
+  SolidState state_;
+};
+
+TimeScheme timeSchemeFromName(const std::string& name);
+
+} // namespace systole::solid

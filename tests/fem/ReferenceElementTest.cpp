@@ -1,0 +1,116 @@
+// Shape functions checked against gmsh's own basis (node order and values must agree, since the
+// meshes come from gmsh) and against the partition of unity; quadrature checked on monomials.
+#include "common/fem/GmshMesh.hpp"
+#include "common/fem/Quadrature.hpp"
+#include "common/fem/ReferenceElement.hpp"
+
+#include <catch2/catch.hpp>
+#include <gmsh.h>
+
+#include <cmath>
+#include <random>
+
+using namespace systole::fem;
+
+namespace {
+const std::vector<CellType> allTypes{CellType::Line2, CellType::Line3, CellType::Tri3,
+                                     CellType::Tri6,  CellType::Quad4, CellType::Quad8,
+                                     CellType::Quad9, CellType::Tet4,  CellType::Tet10,
+                                     CellType::Hex8,  CellType::Hex20, CellType::Hex27};
+} // namespace
+
+TEST_CASE("shape functions match gmsh's basis, node order included") {
+  ensureGmsh();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (CellType type : allTypes) {
+    INFO(nameOf(type));
+    const auto& ref = ReferenceElement::of(type);
+    const int n = ref.nodeCount(), dim = ref.dimension();
+    // Node coordinates as gmsh reports them.
+    std::string name;
+    int gdim, order, nodes, primary;
+    std::vector<double> local;
+    gmsh::model::mesh::getElementProperties(gmshTypeOf(type), name, gdim, order, nodes, local,
+                                            primary);
+    REQUIRE(nodes == n);
+    for (int a = 0; a < n; ++a)
+      for (int k = 0; k < dim; ++k) CHECK(ref.node(a)[k] == Approx(local[a * dim + k]).margin(1e-14));
+    // Values and gradients at random points inside the reference cell.
+    std::vector<double> points;
+    for (int p = 0; p < 5; ++p) {
+      double x[3] = {unit(random), unit(random), unit(random)};
+      const bool simplex = shapeOf(type) == Shape::Triangle || shapeOf(type) == Shape::Tetrahedron;
+      if (simplex) {
+        const double s = x[0] + x[1] + (dim == 3 ? x[2] : 0.0);
+        if (s > 1) for (double& v : x) v /= 1.01 * s;
+      } else {
+        for (double& v : x) v = 2 * v - 1;
+      }
+      for (int k = 0; k < 3; ++k) points.push_back(k < dim ? x[k] : 0.0);
+    }
+    int components, orientations;
+    std::vector<double> values, gradients;
+    gmsh::model::mesh::getBasisFunctions(gmshTypeOf(type), points, "Lagrange", components, values,
+                                         orientations);
+    gmsh::model::mesh::getBasisFunctions(gmshTypeOf(type), points, "GradLagrange", components,
+                                         gradients, orientations);
+    Eigen::VectorXd N;
+    Eigen::MatrixXd dN;
+    for (int p = 0; p < 5; ++p) {
+      ref.evaluate(&points[3 * p], N, dN);
+      CHECK(N.sum() == Approx(1.0).epsilon(1e-13)); // partition of unity
+      for (int a = 0; a < n; ++a) {
+        CHECK(N[a] == Approx(values[p * n + a]).margin(1e-12));
+        for (int k = 0; k < dim; ++k)
+          CHECK(dN(a, k) == Approx(gradients[(p * n + a) * 3 + k]).margin(1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("shape functions are nodal: N_a(x_b) = delta_ab") {
+  for (CellType type : allTypes) {
+    INFO(nameOf(type));
+    const auto& ref = ReferenceElement::of(type);
+    Eigen::VectorXd N;
+    Eigen::MatrixXd dN;
+    for (int b = 0; b < ref.nodeCount(); ++b) {
+      ref.evaluate(ref.node(b).data(), N, dN);
+      for (int a = 0; a < ref.nodeCount(); ++a) CHECK(N[a] == Approx(a == b ? 1.0 : 0.0).margin(1e-14));
+    }
+  }
+}
+
+TEST_CASE("quadrature integrates monomials up to its degree exactly") {
+  // Exact integrals of x^i y^j z^k: on [-1,1]^d the product of 2/(p+1) for even p (0 for odd);
+  // on the unit simplex i! j! k! / (i+j+k+d)!.
+  auto factorial = [](int n) { double f = 1; for (int i = 2; i <= n; ++i) f *= i; return f; };
+  for (Shape shape : {Shape::Line, Shape::Quadrilateral, Shape::Hexahedron, Shape::Triangle,
+                      Shape::Tetrahedron}) {
+    const int dim = shape == Shape::Line ? 1 : (shape == Shape::Quadrilateral || shape == Shape::Triangle ? 2 : 3);
+    const bool simplex = shape == Shape::Triangle || shape == Shape::Tetrahedron;
+    for (int degree = 1; degree <= 6; ++degree) {
+      const auto& rule = quadratureRule(shape, degree);
+      for (int i = 0; i <= degree; ++i)
+        for (int j = 0; j <= (dim > 1 ? degree - i : 0); ++j)
+          for (int k = 0; k <= (dim > 2 ? degree - i - j : 0); ++k) {
+            double exact;
+            if (simplex) {
+              exact = factorial(i) * factorial(j) * factorial(k) / factorial(i + j + k + dim);
+            } else {
+              auto one = [](int p) { return p % 2 ? 0.0 : 2.0 / (p + 1); };
+              exact = one(i) * (dim > 1 ? one(j) : 1.0) * (dim > 2 ? one(k) : 1.0);
+            }
+            double sum = 0;
+            for (int q = 0; q < rule.size(); ++q) {
+              const auto& p = rule.points[q];
+              sum += rule.weights[q] * std::pow(p[0], i) * std::pow(p[1], j) * std::pow(p[2], k);
+            }
+            INFO("shape " << static_cast<int>(shape) << " degree " << degree << " monomial " << i
+                          << j << k);
+            CHECK(sum == Approx(exact).margin(1e-14));
+          }
+    }
+  }
+}
