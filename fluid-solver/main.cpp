@@ -1,7 +1,13 @@
-// systole-fluid: the flow in the 1D elastic-tube benchmark as a coupled participant.
+// systole-fluid: the fluid participant.
 //
 //   systole-fluid --scene FILE --participant NAME [--check]
+//   systole-fluid --standalone FILE [--participant NAME]
 //
+// Models: tube-1d (below), navier-stokes and stokes (fluid-solver/NavierStokesParticipant.hpp:
+// Displacement in, Pressure or Traction out; --standalone runs one with its prescribed wall
+// motion to the scene's time.end, no coupler).
+//
+// tube-1d: the flow in the 1D elastic-tube benchmark as a coupled participant.
 // Reads CrossSectionLength (the wall's cross-section area, name inherited from preCICE) on its
 // mesh, solves the tube-1d fluid for the new time level and writes Pressure. Implicit coupling
 // schemes repeat windows, so the flow state is checkpointed at each window start. --check
@@ -12,6 +18,7 @@
 // opposite order, so data always pass through the coupler's mapping.
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "fluid-solver/NavierStokesParticipant.hpp"
 #include "fluid-solver/model/Tube1d.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 #include "systole/Participant.hpp"
@@ -26,7 +33,25 @@ namespace {
 struct CommandLine {
   std::string scene, participant;
   bool check = false;
+  bool standalone = false;
 };
+
+const char* const kUsage = "usage: systole-fluid --scene FILE --participant NAME [--check] | "
+                           "systole-fluid --standalone FILE [--participant NAME]";
+
+// The participant a standalone scene means: the one named, else its only systole-fluid entry.
+std::string standaloneParticipant(const systole::yaml::Settings& scene, const std::string& given) {
+  if (!given.empty()) return given;
+  std::vector<std::string> fluids;
+  const auto participants = scene.child("participants");
+  for (const auto& name : participants.keys())
+    if (participants.child(name).string("solver", "") == "systole-fluid") fluids.push_back(name);
+  if (fluids.size() != 1)
+    throw systole::ConfigError(scene.file() + ": --standalone needs --participant NAME when the "
+                               "scene has " + std::to_string(fluids.size()) +
+                               " systole-fluid participants");
+  return fluids.front();
+}
 
 CommandLine parse(int argc, char** argv) {
   CommandLine result;
@@ -34,16 +59,17 @@ CommandLine parse(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--check") {
       result.check = true;
-    } else if ((arg == "--scene" || arg == "--participant") && i + 1 < argc) {
-      (arg == "--scene" ? result.scene : result.participant) = argv[++i];
+    } else if ((arg == "--scene" || arg == "--standalone") && i + 1 < argc) {
+      result.standalone = arg == "--standalone";
+      result.scene = argv[++i];
+    } else if (arg == "--participant" && i + 1 < argc) {
+      result.participant = argv[++i];
     } else {
-      throw systole::ConfigError(
-          "unknown or incomplete argument '" + arg +
-          "'; usage: systole-fluid --scene FILE --participant NAME [--check]");
+      throw systole::ConfigError("unknown or incomplete argument '" + arg + "'; " + kUsage);
     }
   }
-  if (result.scene.empty() || result.participant.empty())
-    throw systole::ConfigError("usage: systole-fluid --scene FILE --participant NAME [--check]");
+  if (result.scene.empty() || (result.participant.empty() && !result.standalone))
+    throw systole::ConfigError(kUsage);
   return result;
 }
 
@@ -124,11 +150,21 @@ void logLines(const std::string& text) {
 
 int main(int argc, char** argv) {
   try {
-    const CommandLine args = parse(argc, argv);
-    systole::log::setTag(args.participant + ":0");
+    CommandLine args = parse(argc, argv);
     const auto scene = systole::yaml::Settings::loadFile(args.scene);
+    if (args.standalone) args.participant = standaloneParticipant(scene, args.participant);
+    systole::log::setTag(args.participant + ":0");
     // The mesh name is all this needs beyond the settings; fromScene throws every problem found.
     const auto entry = systole::findSceneParticipant(scene, args.participant);
+    if (entry.model == "navier-stokes" || entry.model == "stokes") {
+      if (args.standalone) systole::fluid::runNavierStokesStandalone(args.scene, entry, scene);
+      else systole::fluid::runNavierStokesCoupled(args.scene, args.participant, entry, scene,
+                                                  args.check);
+      return 0;
+    }
+    if (args.standalone)
+      throw systole::ConfigError("--standalone runs the navier-stokes and stokes models; '" +
+                                 args.participant + "' has model '" + entry.model + "'");
     const auto settings = systole::fluid::Tube1dSettings::fromScene(scene, args.participant);
     if (args.check) return 0;
     run(args, entry.mesh, settings);

@@ -1,0 +1,7 @@
+# systole-bench-fluid: time per step and peak memory of systole's navier-stokes against
+# OpenFOAM's pimpleFoam on the same tetrahedral pipe mesh, same Δt and tolerances.
+# `scripts/bench fluid`.
+if(TARGET systole_fluid_ns)
+  add_executable(systole-bench-fluid main.cpp OpenFoamCase.cpp)
+  target_link_libraries(systole-bench-fluid PRIVATE systole_fluid_ns)
+endif()

@@ -1,0 +1,168 @@
+#include "fluid-solver/ns/FluidRunner.hpp"
+
+#include "common/Error.hpp"
+#include "common/fem/Mesh.hpp"
+#include "common/fem/WatchPoints.hpp"
+#include "common/fem/XdmfWriter.hpp"
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace systole::fluid::ns {
+
+FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(settings) {
+  FluidMesh mesh = readGmshFile(settings_.meshPath);
+  solver_ = std::make_unique<NavierStokesSolver>(std::move(mesh), settings_.flow);
+  const FluidMesh& reference = solver_->mesh();
+  motion_ = std::make_unique<MeshMotion>(reference, settings_.motion);
+  const std::string group = !settings_.interfaceGroup.empty() ? settings_.interfaceGroup
+                            : settings_.wallMotion ? settings_.wallMotion->group
+                                                   : std::string();
+  if (!group.empty()) interface_ = reference.boundaryVertices(group);
+  displacement_ = Eigen::Matrix3Xd::Zero(3, reference.vertexCount());
+  boundary_ = displacement_;
+  quality_ = measureQuality(reference, reference.points);
+
+  if (settings_.outputEvery > 0 || !settings_.watchPoints.empty()) {
+    std::filesystem::create_directories(settings_.outputDir);
+    outputMesh_ = std::make_unique<fem::Mesh>();
+    auto& out = *outputMesh_;
+    out.source = reference.source;
+    out.dimension = reference.dim;
+    out.coordinates.assign(reference.points.data(),
+                           reference.points.data() + 3 * reference.vertexCount());
+    for (int v = 0; v < reference.vertexCount(); ++v) out.nodeTags.push_back(v + 1);
+    fem::CellBlock block;
+    block.type = reference.dim == 2 ? fem::CellType::Tri3 : fem::CellType::Tet4;
+    for (int c = 0; c < reference.cellCount(); ++c) {
+      for (int k = 0; k <= reference.dim; ++k) block.nodes.push_back(reference.cells[c][k]);
+      block.tags.push_back(c + 1);
+    }
+    out.cells.push_back(block);
+    if (settings_.outputEvery > 0)
+      fields_ = std::make_unique<fem::XdmfWriter>(settings_.outputDir + "/fluid", out);
+    if (!settings_.watchPoints.empty()) {
+      std::vector<fem::WatchPoint> points;
+      for (const auto& [name, point] : settings_.watchPoints) points.push_back({name, point});
+      std::vector<std::string> columns{"ux", "uy"};
+      if (reference.dim == 3) columns.push_back("uz");
+      columns.push_back("p");
+      watch_ = std::make_unique<fem::WatchPointWriter>(settings_.outputDir, out, points, columns);
+    }
+  }
+}
+
+FluidRunner::~FluidRunner() = default;
+
+std::vector<double> FluidRunner::interfaceCoordinates() const {
+  std::vector<double> coordinates;
+  for (int v : interface_)
+    for (int c = 0; c < 3; ++c) coordinates.push_back(solver_->mesh().points(c, v));
+  return coordinates;
+}
+
+void FluidRunner::setInterfaceDisplacement(const std::vector<double>& values) {
+  if (values.size() != 3 * interface_.size())
+    throw DataError("fluid interface: " + std::to_string(values.size()) + " displacement values "
+                    "for " + std::to_string(interface_.size()) + " vertices, expected 3 per vertex");
+  for (std::size_t k = 0; k < interface_.size(); ++k)
+    for (int c = 0; c < solver_->mesh().dim; ++c) boundary_(c, interface_[k]) = values[3 * k + c];
+}
+
+void FluidRunner::applyWallMotion(double t) {
+  if (!settings_.wallMotion) return;
+  const auto& mesh = solver_->mesh();
+  for (int v : interface_)
+    boundary_.col(v) = settings_.wallMotion->at(mesh.points.col(v), mesh.dim, t);
+}
+
+StepReport FluidRunner::step(double dt) {
+  const auto& mesh = solver_->mesh();
+  Eigen::Matrix3Xd vertices = solver_->state().vertices;
+  Eigen::Matrix3Xd next = displacement_;
+  if (!interface_.empty()) {
+    next = motion_->solve(boundary_, displacement_, &motionReport_);
+    vertices = mesh.points + next;
+    quality_ = measureQuality(mesh, vertices);
+    std::ostringstream where;
+    where << "at step " << solver_->state().step + 1 << " (t = " << solver_->state().time + dt
+          << " s)";
+    requirePositiveVolumes(quality_, where.str());
+  }
+  const StepReport report = solver_->step(dt, vertices);
+  displacement_ = next;
+  return report;
+}
+
+std::vector<double> FluidRunner::interfacePressure() const {
+  std::vector<double> p;
+  for (int v : interface_) p.push_back(solver_->state().pressure[v]);
+  return p;
+}
+
+std::vector<double> FluidRunner::interfaceTraction() const {
+  // Nodal forces of the P2 residual, the edge nodes' shared equally by their two vertices, over
+  // the vertex's share of the interface area.
+  const auto& space = solver_->space();
+  const auto& mesh = solver_->mesh();
+  const Eigen::Matrix3Xd nodal = solver_->nodalForces();
+  std::map<int, Eigen::Vector3d> force;
+  std::map<int, double> area;
+  for (int v : interface_) force[v] = nodal.col(v), area[v] = 0.0;
+  const Eigen::Matrix3Xd& x = solver_->state().vertices;
+  std::set<int> edgesSeen;
+  const auto& facets = mesh.boundary(settings_.interfaceGroup);
+  const auto& facetNodes = space.facetNodes(settings_.interfaceGroup);
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto& facet = facets[f];
+    const double measure =
+        mesh.dim == 2 ? (x.col(facet[1]) - x.col(facet[0])).norm()
+                      : 0.5 * (x.col(facet[1]) - x.col(facet[0])).cross(x.col(facet[2]) - x.col(facet[0])).norm();
+    for (int k = 0; k < mesh.dim; ++k) area[facet[k]] += measure / mesh.dim;
+    for (int e = mesh.dim; e < space.facetNodeCount(); ++e) {
+      const int node = facetNodes[f][e];
+      if (!edgesSeen.insert(node).second) continue;
+      const auto [a, b] = space.edgeVertices(node);
+      force[a] += 0.5 * nodal.col(node);
+      force[b] += 0.5 * nodal.col(node);
+    }
+  }
+  std::vector<double> traction;
+  for (int v : interface_)
+    for (int c = 0; c < 3; ++c) traction.push_back(area[v] > 0 ? force[v][c] / area[v] : 0.0);
+  return traction;
+}
+
+void FluidRunner::restore(const Checkpoint& c) {
+  solver_->setState(c.flow);
+  displacement_ = c.displacement;
+  boundary_ = c.boundary;
+}
+
+void FluidRunner::writeOutput() {
+  const auto& state = solver_->state();
+  const int d = solver_->mesh().dim, n = solver_->mesh().vertexCount();
+  if (watch_) {
+    std::vector<double> values;
+    for (int v = 0; v < n; ++v) {
+      for (int c = 0; c < d; ++c) values.push_back(state.velocity(c, v));
+      values.push_back(state.pressure[v]);
+    }
+    watch_->write(state.time, values);
+  }
+  if (fields_ && state.step % settings_.outputEvery == 0) {
+    std::vector<double> velocity, pressure(state.pressure.data(), state.pressure.data() + n),
+        displacement;
+    for (int v = 0; v < n; ++v)
+      for (int c = 0; c < d; ++c) {
+        velocity.push_back(state.velocity(c, v));
+        displacement.push_back(displacement_(c, v));
+      }
+    fields_->write(state.time, {{"velocity", d, &velocity}, {"pressure", 1, &pressure},
+                                {"mesh-displacement", d, &displacement}});
+  }
+}
+
+} // namespace systole::fluid::ns

@@ -1,0 +1,173 @@
+#include "fluid-solver/ns/FluidSceneSettings.hpp"
+
+#include <filesystem>
+
+namespace systole::fluid::ns {
+namespace {
+
+using yaml::Range;
+using Kind = BoundaryCondition::Kind;
+
+TimeFunction readTimeFunction(const yaml::Settings& node, double fallbackValue) {
+  TimeFunction f;
+  f.value = fallbackValue;
+  if (!node.present()) return f;
+  const std::string type = node.child("type").choice({"constant", "ramp", "sine", "table"}, "constant");
+  f.value = node.number("value", fallbackValue);
+  if (type == "ramp") {
+    f.kind = TimeFunction::Kind::Ramp;
+    f.duration = node.number("duration", 1.0, Range::positive());
+  } else if (type == "sine") {
+    f.kind = TimeFunction::Kind::Sine;
+    f.amplitude = node.number("amplitude", 0.0);
+    f.period = node.number("period", 1.0, Range::positive());
+    f.phase = node.number("phase", 0.0);
+  } else if (type == "table") {
+    f.kind = TimeFunction::Kind::Table;
+    f.times = node.child("times").numbers();
+    f.values = node.child("values").numbers();
+    f.periodic = node.boolean("periodic", false);
+    if (f.times.size() < 2 || f.times.size() != f.values.size())
+      node.error("a table needs `times` and `values` of the same length ≥ 2");
+    for (std::size_t i = 1; i < f.times.size(); ++i)
+      if (!(f.times[i] > f.times[i - 1])) node.child("times").error("times must increase strictly");
+  }
+  node.finish();
+  return f;
+}
+
+BoundaryCondition readBoundary(const yaml::Settings& node, const std::string& group) {
+  BoundaryCondition c;
+  c.group = group;
+  static const std::vector<std::string> types{"wall", "velocity-inlet", "pressure-inlet",
+                                              "traction-free", "pressure-outlet", "resistance",
+                                              "windkessel", "symmetry"};
+  const std::string type = node.child("type").choice(types, "wall");
+  if (!node.child("type").present()) node.error("missing key 'type' (one of wall, velocity-inlet, "
+                                                "pressure-inlet, traction-free, pressure-outlet, "
+                                                "resistance, windkessel, symmetry)");
+  if (type == "wall") c.kind = Kind::Wall;
+  if (type == "symmetry") c.kind = Kind::Symmetry;
+  if (type == "traction-free") c.kind = Kind::TractionFree;
+  if (type == "velocity-inlet") {
+    c.kind = Kind::VelocityInlet;
+    c.profile = node.child("profile").choice({"parabolic", "uniform"}, "parabolic") == "uniform"
+                    ? BoundaryCondition::Profile::Uniform
+                    : BoundaryCondition::Profile::Parabolic;
+    c.peakVelocity = node.requiredNumber("peak");
+    c.time = readTimeFunction(node.child("time"), 1.0);
+  }
+  if (type == "pressure-inlet" || type == "pressure-outlet") {
+    c.kind = type == "pressure-inlet" ? Kind::PressureInlet : Kind::PressureOutlet;
+    c.time = readTimeFunction(node.child("pressure"), 0.0);
+  }
+  if (type == "resistance" || type == "windkessel") {
+    c.kind = type == "resistance" ? Kind::Resistance : Kind::Windkessel;
+    c.resistance = node.requiredNumber("resistance", Range::nonNegative());
+    c.referencePressure = node.number("reference-pressure", 0.0);
+    if (type == "windkessel") {
+      c.distalResistance = node.requiredNumber("distal-resistance", Range::positive());
+      c.compliance = node.requiredNumber("compliance", Range::positive());
+    }
+  }
+  node.finish();
+  return c;
+}
+
+} // namespace
+
+Eigen::Vector3d WallMotion::at(const Eigen::Vector3d& x, int dim, double t) const {
+  const double s = amplitude * std::sin(2.0 * M_PI * t / period);
+  if (!radial) return s * direction;
+  if (dim == 2) return Eigen::Vector3d(0, x.y() >= 0 ? s : -s, 0);
+  Eigen::Vector3d r(x.x(), x.y(), 0.0);
+  return r.norm() > 0 ? Eigen::Vector3d(s * r.normalized()) : Eigen::Vector3d::Zero();
+}
+
+FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, const std::string& model,
+                                            const std::string& sceneFile) {
+  FluidSceneSettings result;
+  const std::string mesh = settings.requiredString("mesh");
+  const std::filesystem::path base = std::filesystem::path(sceneFile).parent_path();
+  result.meshPath = mesh.empty() || std::filesystem::path(mesh).is_absolute()
+                        ? mesh
+                        : (base / mesh).lexically_normal().string();
+  auto& flow = result.flow;
+  flow.model = model == "stokes" ? FlowModel::Stokes : FlowModel::NavierStokes;
+  flow.density = settings.requiredNumber("density", Range::positive());
+  flow.viscosity = settings.requiredNumber("viscosity", Range::positive());
+  result.timeStep = settings.number("time-step", 1e-3, Range::positive());
+  flow.scheme = settings.child("time-scheme").choice({"bdf1", "bdf2"}, "bdf2") == "bdf1"
+                    ? TimeScheme::Bdf1
+                    : TimeScheme::Bdf2;
+  flow.linearization =
+      settings.child("linearization").choice({"newton", "picard"}, "newton") == "picard"
+          ? Linearization::Picard
+          : Linearization::Newton;
+  flow.maxNonlinearIterations =
+      static_cast<int>(settings.integer("max-nonlinear-iterations", 25, Range::atLeast(1)));
+  flow.nonlinearTolerance = settings.number("nonlinear-tolerance", 1e-10, Range::positive());
+  flow.linear.kind =
+      settings.child("linear-solver").choice({"direct", "fieldsplit"}, "direct") == "fieldsplit"
+          ? LinearSolverKind::FieldSplit
+          : LinearSolverKind::Direct;
+  flow.linear.relativeTolerance = settings.number("linear-tolerance", 1e-10, Range::positive());
+  flow.linear.extraOptions = settings.string("petsc-options", "");
+
+  const yaml::Settings boundaries = settings.required("boundaries");
+  for (const auto& group : boundaries.keys())
+    flow.boundaries.push_back(readBoundary(boundaries.child(group), group));
+
+  const yaml::Settings motion = settings.child("mesh-motion");
+  if (motion.present()) {
+    result.motion.method =
+        motion.child("method").choice({"harmonic", "laplacian-smoothing"}, "harmonic") == "harmonic"
+            ? MeshMotionMethod::Harmonic
+            : MeshMotionMethod::LaplacianSmoothing;
+    result.motion.stiffening = motion.number("stiffening", 1.0, Range::nonNegative());
+    result.motion.tolerance = motion.number("tolerance", 1e-4, Range::positive());
+    result.motion.maxSweeps = static_cast<int>(motion.integer("max-sweeps", 100000, Range::atLeast(1)));
+    motion.finish();
+  }
+  const yaml::Settings interface = settings.child("interface");
+  if (interface.present()) {
+    result.interfaceGroup = interface.requiredString("group");
+    result.writeTraction = interface.child("write").choice({"pressure", "traction"}, "pressure") ==
+                           "traction";
+    interface.finish();
+  }
+  const yaml::Settings wall = settings.child("wall-motion");
+  if (wall.present()) {
+    WallMotion w;
+    w.group = wall.requiredString("group");
+    const yaml::Settings direction = wall.child("direction");
+    if (direction.isScalar()) {
+      direction.choice({"radial"}, "radial");
+    } else if (direction.present()) {
+      const auto v = direction.numbers();
+      if (v.size() != 3) direction.error("give `radial` or a vector [x, y, z]");
+      else w = {w.group, false, Eigen::Vector3d(v[0], v[1], v[2]).normalized(), 0, 1};
+    }
+    w.amplitude = wall.requiredNumber("amplitude");
+    w.period = wall.number("period", 1.0, Range::positive());
+    wall.finish();
+    result.wallMotion = w;
+  }
+  const yaml::Settings output = settings.child("output");
+  if (output.present()) {
+    result.outputDir = output.string("dir", "out/fluid");
+    result.outputEvery = static_cast<int>(output.integer("every", 1, Range::atLeast(0)));
+    const yaml::Settings watch = output.child("watch");
+    for (const auto& name : watch.keys()) {
+      const auto v = watch.child(name).numbers();
+      if (v.size() != 3) watch.child(name).error("a watch point is [x, y, z]");
+      else result.watchPoints[name] = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    output.finish();
+  }
+  settings.finish();
+  settings.errors().throwIfAny();
+  return result;
+}
+
+} // namespace systole::fluid::ns

@@ -1,0 +1,65 @@
+#pragma once
+// The `settings:` of a navier-stokes or stokes participant, read and checked from a scene:
+//
+//   settings:
+//     mesh: ../meshes/fluid/tube.geo   # .msh (format 4) or .geo (meshed on load); relative to the scene
+//     density: 1000                     # ρ [kg/m³]
+//     viscosity: 0.004                  # μ [Pa s]
+//     time-step: 1.0e-3                 # [s]; steps are cut to the coupling window
+//     time-scheme: bdf2                 # bdf1 | bdf2
+//     linearization: newton             # newton | picard
+//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre)
+//     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor"
+//     boundaries:                       # one entry per boundary physical group
+//       inlet:  {type: velocity-inlet, profile: parabolic, peak: 0.3,
+//                time: {type: ramp, duration: 0.1}}         # or sine/table/constant
+//       outlet: {type: windkessel, resistance: 1e7, distal-resistance: 1e8, compliance: 1e-9}
+//       wall:   {type: wall}
+//     mesh-motion: {method: harmonic, stiffening: 1.0}       # or laplacian-smoothing, tolerance
+//     interface: {group: wall, write: pressure}              # coupled runs: pressure | traction
+//     wall-motion: {group: wall, direction: radial, amplitude: 1e-4, period: 1.0}  # standalone
+//     output: {dir: out/fluid, every: 10, watch: {mid: [0, 0, 0.05]}}
+//
+// A standalone run (systole-fluid --standalone) ends at the scene's time.end.
+//
+// Boundary types: wall, velocity-inlet, pressure-inlet, traction-free, pressure-outlet,
+// resistance, windkessel, symmetry. Unknown keys are rejected with the nearest known one.
+#include "common/yaml/Settings.hpp"
+#include "fluid-solver/ns/MeshMotion.hpp"
+#include "fluid-solver/ns/NavierStokesSettings.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace systole::fluid::ns {
+
+struct WallMotion {
+  std::string group;
+  bool radial = true;                                  ///< about the z axis (3D) / in y (2D)
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitY(); ///< when not radial
+  double amplitude = 0.0;                              ///< [m]
+  double period = 1.0;                                 ///< [s]
+  /// Displacement of a vertex at reference position x and time t.
+  Eigen::Vector3d at(const Eigen::Vector3d& x, int dim, double t) const;
+};
+
+struct FluidSceneSettings {
+  std::string meshPath; ///< resolved against the scene's directory
+  NavierStokesSettings flow;
+  MeshMotionSettings motion;
+  double timeStep = 1e-3;
+  std::string interfaceGroup;
+  bool writeTraction = false;
+  std::optional<WallMotion> wallMotion;
+  std::string outputDir;
+  int outputEvery = 0; ///< 0: no field output
+  std::map<std::string, Eigen::Vector3d> watchPoints;
+
+  /// Reads participants.<name>.settings; `model` is navier-stokes or stokes. Records every
+  /// problem in the scene's error list and throws them together (ConfigError).
+  static FluidSceneSettings read(const yaml::Settings& settings, const std::string& model,
+                                 const std::string& sceneFile);
+};
+
+} // namespace systole::fluid::ns

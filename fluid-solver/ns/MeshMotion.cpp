@@ -1,0 +1,160 @@
+#include "fluid-solver/ns/MeshMotion.hpp"
+
+#include "common/Error.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace systole::fluid::ns {
+
+struct MeshMotion::Factorization {
+  std::vector<int> freeIndex; // vertex → row among free vertices, −1 if prescribed
+  std::vector<int> freeVertices;
+  Eigen::SparseMatrix<double> coupling; // K_FB: free rows × all vertices (prescribed columns)
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>> cholesky;
+};
+
+MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings)
+    : mesh_(mesh), settings_(settings), prescribed_(mesh.vertexCount(), false) {
+  for (const auto& [name, facets] : mesh.boundaries)
+    for (const auto& facet : facets)
+      for (int k = 0; k < mesh.dim; ++k) prescribed_[facet[k]] = true;
+
+  std::vector<std::set<int>> adjacent(mesh.vertexCount());
+  for (const auto& cell : mesh.cells)
+    for (int a = 0; a <= mesh.dim; ++a)
+      for (int b = 0; b <= mesh.dim; ++b)
+        if (a != b) adjacent[cell[a]].insert(cell[b]);
+  smallestEdge_ = std::numeric_limits<double>::max();
+  neighbours_.resize(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    for (int other : adjacent[v]) {
+      const double distance = (mesh.points.col(v) - mesh.points.col(other)).norm();
+      smallestEdge_ = std::min(smallestEdge_, distance);
+      neighbours_[v].emplace_back(other, 1.0 / distance);
+    }
+
+  if (settings_.method != MeshMotionMethod::Harmonic) return;
+  // P1 Laplacian with stiffening (V_max / V_e)^χ, split into free and prescribed vertices.
+  factorization_ = std::make_unique<Factorization>();
+  auto& f = *factorization_;
+  f.freeIndex.assign(mesh.vertexCount(), -1);
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (!prescribed_[v]) {
+      f.freeIndex[v] = static_cast<int>(f.freeVertices.size());
+      f.freeVertices.push_back(v);
+    }
+  const int d = mesh.dim;
+  std::vector<double> volumes(mesh.cellCount());
+  double largest = 0.0;
+  std::vector<Eigen::MatrixXd> gradients(mesh.cellCount());
+  for (int c = 0; c < mesh.cellCount(); ++c) {
+    const auto& cell = mesh.cells[c];
+    Eigen::MatrixXd J(d, d);
+    for (int k = 0; k < d; ++k)
+      J.col(k) = (mesh.points.col(cell[k + 1]) - mesh.points.col(cell[0])).head(d);
+    volumes[c] = J.determinant() / (d == 2 ? 2.0 : 6.0);
+    largest = std::max(largest, volumes[c]);
+    Eigen::MatrixXd G(d + 1, d);
+    G.bottomRows(d) = J.inverse();
+    G.row(0) = -G.bottomRows(d).colwise().sum();
+    gradients[c] = G;
+  }
+  std::vector<Eigen::Triplet<double>> inner, outer;
+  for (int c = 0; c < mesh.cellCount(); ++c) {
+    const auto& cell = mesh.cells[c];
+    const double k = std::pow(largest / volumes[c], settings_.stiffening) * volumes[c];
+    const Eigen::MatrixXd local = k * gradients[c] * gradients[c].transpose();
+    for (int a = 0; a <= d; ++a) {
+      const int row = f.freeIndex[cell[a]];
+      if (row < 0) continue;
+      for (int b = 0; b <= d; ++b) {
+        const int column = f.freeIndex[cell[b]];
+        if (column >= 0) inner.emplace_back(row, column, local(a, b));
+        else outer.emplace_back(row, cell[b], local(a, b));
+      }
+    }
+  }
+  const int n = static_cast<int>(f.freeVertices.size());
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(inner.begin(), inner.end());
+  f.coupling.resize(n, mesh.vertexCount());
+  f.coupling.setFromTriplets(outer.begin(), outer.end());
+  if (n > 0) {
+    f.cholesky.compute(K);
+    if (f.cholesky.info() != Eigen::Success)
+      throw DataError(mesh.source + ": mesh-motion matrix could not be factorized; is the mesh "
+                      "connected and are all boundary facets in physical groups?");
+  }
+}
+
+MeshMotion::~MeshMotion() = default;
+
+Eigen::Matrix3Xd MeshMotion::solve(const Eigen::Matrix3Xd& boundary,
+                                   const Eigen::Matrix3Xd& previous,
+                                   MeshMotionReport* report) const {
+  if (settings_.method == MeshMotionMethod::Harmonic) {
+    if (report) *report = MeshMotionReport{};
+    return harmonic(boundary);
+  }
+  return smooth(boundary, previous, report);
+}
+
+Eigen::Matrix3Xd MeshMotion::harmonic(const Eigen::Matrix3Xd& boundary) const {
+  const auto& f = *factorization_;
+  Eigen::Matrix3Xd result = Eigen::Matrix3Xd::Zero(3, mesh_.vertexCount());
+  Eigen::VectorXd prescribedValues = Eigen::VectorXd::Zero(mesh_.vertexCount());
+  for (int component = 0; component < mesh_.dim; ++component) {
+    for (int v = 0; v < mesh_.vertexCount(); ++v) {
+      prescribedValues[v] = prescribed_[v] ? boundary(component, v) : 0.0;
+      if (prescribed_[v]) result(component, v) = boundary(component, v);
+    }
+    if (f.freeVertices.empty()) continue;
+    const Eigen::VectorXd rhs = -(f.coupling * prescribedValues);
+    const Eigen::VectorXd interior = f.cholesky.solve(rhs);
+    for (std::size_t i = 0; i < f.freeVertices.size(); ++i)
+      result(component, f.freeVertices[i]) = interior[static_cast<int>(i)];
+  }
+  return result;
+}
+
+Eigen::Matrix3Xd MeshMotion::smooth(const Eigen::Matrix3Xd& boundary,
+                                    const Eigen::Matrix3Xd& previous,
+                                    MeshMotionReport* report) const {
+  Eigen::Matrix3Xd current = previous;
+  for (int v = 0; v < mesh_.vertexCount(); ++v)
+    if (prescribed_[v]) current.col(v) = boundary.col(v);
+  const double threshold = settings_.tolerance * smallestEdge_;
+  Eigen::Matrix3Xd next = current;
+  for (int sweep = 1;; ++sweep) {
+    double increment = 0.0;
+    for (int v = 0; v < mesh_.vertexCount(); ++v) {
+      if (prescribed_[v]) continue;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double weights = 0.0;
+      for (const auto& [other, weight] : neighbours_[v]) {
+        sum += weight * current.col(other);
+        weights += weight;
+      }
+      next.col(v) = sum / weights;
+      increment = std::max(increment, (next.col(v) - current.col(v)).norm());
+    }
+    std::swap(current, next);
+    if (increment < threshold || sweep >= settings_.maxSweeps) {
+      if (report) *report = {sweep, increment, threshold};
+      if (increment >= threshold)
+        throw DataError("mesh motion: Laplacian smoothing did not reach its tolerance in " +
+                        std::to_string(sweep) + " sweeps (last increment " +
+                        std::to_string(increment) + " m); use mesh-motion: harmonic or raise "
+                        "max-sweeps");
+      return current;
+    }
+  }
+}
+
+} // namespace systole::fluid::ns

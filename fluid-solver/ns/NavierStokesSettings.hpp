@@ -1,0 +1,59 @@
+#pragma once
+// What the Navier–Stokes solver needs to know, independent of where it came from (a scene file,
+// a test). SI units throughout.
+#include "fluid-solver/ns/PetscLinearSolver.hpp"
+#include "fluid-solver/ns/TimeFunction.hpp"
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace systole::fluid::ns {
+
+enum class FlowModel { NavierStokes, Stokes };
+enum class TimeScheme { Steady, Bdf1, Bdf2 };
+enum class Linearization { Newton, Picard };
+
+/// One boundary physical group and its condition.
+struct BoundaryCondition {
+  enum class Kind {
+    Wall,            ///< no-slip: the fluid moves with the (possibly moving) wall
+    VelocityInlet,   ///< velocity = profile(x) × time(t) × inward normal
+    PressureInlet,   ///< normal traction −p(t) n (pulses), velocity free
+    TractionFree,    ///< do-nothing outlet, p = 0
+    PressureOutlet,  ///< normal traction −p(t) n
+    Resistance,      ///< p = p0 + R Q, Q the outflow of the previous step
+    Windkessel,      ///< three-element RCR: p = P_d + R_p Q, C dP_d/dt = Q − (P_d − p0)/R_d
+    Symmetry         ///< zero normal velocity on an axis-aligned plane, tangential traction free
+  };
+  enum class Profile { Uniform, Parabolic };
+  std::string group;
+  Kind kind = Kind::Wall;
+  Profile profile = Profile::Parabolic;
+  double peakVelocity = 0.0;     ///< [m/s]: centre-line value (parabolic) or uniform value
+  /// Unit flow direction of an inlet; zero (the default): the inward normal of the group.
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  TimeFunction time;             ///< factor on the inlet velocity, or the pressure p(t) [Pa]
+  double resistance = 0.0;       ///< R or R_p [Pa s/m³]
+  double distalResistance = 0.0; ///< R_d [Pa s/m³]
+  double compliance = 0.0;       ///< C [m³/Pa]
+  double referencePressure = 0.0;///< p0 [Pa]
+
+  bool isNatural() const { return kind != Kind::Wall && kind != Kind::VelocityInlet &&
+                                  kind != Kind::Symmetry; }
+};
+
+struct NavierStokesSettings {
+  FlowModel model = FlowModel::NavierStokes;
+  TimeScheme scheme = TimeScheme::Bdf2;
+  Linearization linearization = Linearization::Newton;
+  double density = 1.0;   ///< ρ [kg/m³]
+  double viscosity = 1.0; ///< dynamic μ [Pa s]
+  std::vector<BoundaryCondition> boundaries;
+  int maxNonlinearIterations = 25;
+  double nonlinearTolerance = 1e-10; ///< max-norm update relative to the max-norm state
+  LinearSolverSettings linear;
+};
+
+} // namespace systole::fluid::ns

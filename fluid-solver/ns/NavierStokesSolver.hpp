@@ -1,0 +1,130 @@
+#pragma once
+// Implicit incompressible Navier–Stokes (or Stokes) in ALE form on a moving triangle/tetrahedron
+// mesh with Taylor–Hood P2–P1 elements, BDF1/BDF2 in time (variable step), Newton or Picard.
+//
+// Why Taylor–Hood: inf-sup stable without stabilization parameters, so nothing has to be tuned per
+// mesh or time step, the discrete velocity is exactly divergence-free against P1, and the
+// velocity converges at third order (L²) — the accuracy the Schäfer–Turek and Turek–Hron forces
+// demand. Its saddle-point system is handled by MUMPS (2D) or a Schur field-split with hypre (3D).
+//
+// The mesh moves by vertex positions given to step(); edge nodes follow (straight cells). The
+// mesh velocity is the BDF derivative of the node positions with the same coefficients as the
+// flow, so walls and fluid share one consistent velocity.
+#include "fluid-solver/ns/CsrMatrix.hpp"
+#include "fluid-solver/ns/FluidMesh.hpp"
+#include "fluid-solver/ns/NavierStokesSettings.hpp"
+#include "fluid-solver/ns/P2Space.hpp"
+#include "fluid-solver/ns/TaylorHoodKernel.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace systole::fluid::ns {
+
+/// Everything needed to repeat a time step exactly (implicit coupling checkpoints).
+struct FlowState {
+  double time = 0.0;
+  int step = 0;
+  double previousDt = 0.0;            ///< 0 before the first step (BDF2 starts with BDF1)
+  Eigen::Matrix3Xd vertices;          ///< mesh at `time`
+  Eigen::Matrix3Xd previousVertices;  ///< mesh one step earlier
+  Eigen::Matrix3Xd velocity;          ///< 3 × P2 nodes
+  Eigen::Matrix3Xd previousVelocity;  ///< one step earlier
+  Eigen::VectorXd pressure;           ///< per vertex
+  std::vector<double> outletFlow;     ///< Q per boundary condition (outflow, last step)
+  std::vector<double> windkessel;     ///< P_d per boundary condition
+};
+
+struct StepReport {
+  int nonlinearIterations = 0;
+  int linearIterations = 0; ///< summed over nonlinear iterations
+  double seconds = 0.0;
+};
+
+class NavierStokesSolver {
+public:
+  NavierStokesSolver(FluidMesh mesh, NavierStokesSettings settings);
+  ~NavierStokesSolver();
+
+  const FluidMesh& mesh() const { return mesh_; } ///< reference (initial) configuration
+  const P2Space& space() const { return space_; }
+  const NavierStokesSettings& settings() const { return settings_; }
+  const FlowState& state() const { return state_; }
+  void setState(const FlowState& state) { state_ = state; }
+  int unknownCount() const { return dim_ * space_.nodeCount() + space_.vertexCount(); }
+
+  /// Solves the steady problem on the current mesh at the current time (scheme ignored).
+  StepReport solveSteady();
+  /// Advances by dt with the mesh moving to `newVertices` (3 × vertices) at the new time level.
+  /// Throws DataError naming the step and cell if a cell is inverted there.
+  StepReport step(double dt, const Eigen::Matrix3Xd& newVertices);
+  /// Advances by dt on a mesh that does not move.
+  StepReport step(double dt) { return step(dt, state_.vertices); }
+
+  /// Force of the fluid on the walls of `groups` [N, or N/m in 2D], from the discrete momentum
+  /// residual at the nodes of those groups (consistent with the weak form, so it equals the
+  /// volume-integral force evaluation of John & Matthies).
+  Eigen::Vector3d force(const std::vector<std::string>& groups) const;
+  /// Force of the fluid on each P2 node of the walls (3 × nodes) [N]; zero before a solve.
+  Eigen::Matrix3Xd nodalForces() const;
+  /// Moment about `centre` of the same force distribution [N m].
+  Eigen::Vector3d moment(const std::vector<std::string>& groups, const Eigen::Vector3d& centre) const;
+  /// ∫ u·n over `group` with n the outward normal [m³/s] (m²/s in 2D).
+  double flowRate(const std::string& group) const;
+  /// Velocity and pressure at a point; std::nullopt outside the mesh.
+  std::optional<Eigen::Vector3d> velocityAt(const Eigen::Vector3d& point) const;
+  std::optional<double> pressureAt(const Eigen::Vector3d& point) const;
+  /// Outward unit normal, area-weighted over `group` at the current mesh.
+  Eigen::Vector3d groupNormal(const std::string& group) const;
+
+private:
+  struct TimeLevel {
+    double alpha = 0.0;             // α0/Δt
+    Eigen::Matrix3Xd history;       // Σ α_k u^k/Δt at nodes
+    Eigen::Matrix3Xd meshVelocity;  // at nodes
+    Eigen::Matrix3Xd nodes;         // P2 node positions at the new level
+    Eigen::Matrix3Xd vertices;
+    double time = 0.0;
+  };
+  StepReport solve(const TimeLevel& level);
+  void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
+                CsrMatrix* jacobian) const;
+  template <int Dim>
+  void assembleCells(const TaylorHoodKernel<Dim>& kernel, const TimeLevel& level,
+                     const Eigen::VectorXd& x, Eigen::VectorXd& residual, CsrMatrix* jacobian) const;
+  void buildCellSlots();
+  void applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
+                      Eigen::VectorXd& residual, CsrMatrix* jacobian) const;
+  void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
+  /// Dirichlet values per unknown (NaN where free) at the new level.
+  Eigen::VectorXd dirichletValues(const TimeLevel& level) const;
+  Eigen::VectorXd packState() const;
+  void unpackState(const Eigen::VectorXd& x);
+  void checkCells(const Eigen::Matrix3Xd& vertices) const;
+  double flowRate(const std::string& group, const Eigen::Matrix3Xd& vertices,
+                  const Eigen::Matrix3Xd& velocity) const;
+  Eigen::Vector3d facetNormal(const std::array<int, 3>& facet, const Eigen::Matrix3Xd& vertices,
+                              int opposite, double& measure) const;
+  bool locate(const Eigen::Vector3d& point, int& cell, Eigen::Vector4d& lambda) const;
+
+  FluidMesh mesh_;
+  NavierStokesSettings settings_;
+  int dim_;
+  P2Space space_;
+  TaylorHoodKernel<2> kernel2_;
+  TaylorHoodKernel<3> kernel3_;
+  std::map<std::string, std::vector<int>> facetOpposite_; // per group facet: opposite vertex
+  std::unique_ptr<CsrMatrix> jacobian_;
+  // Where each local Jacobian entry goes, built once with the pattern so that assembly does no
+  // search: per cell and local row representative (velocity node a — all components share one
+  // column layout — then each vertex), the offset of every local column within that CSR row.
+  std::vector<int> cellSlots_;
+  std::unique_ptr<PetscLinearSolver> linearSolver_;
+  FlowState state_;
+  Eigen::VectorXd lastResidual_; // momentum residual without boundary rows, for forces
+  bool pinPressure_ = false;
+};
+
+} // namespace systole::fluid::ns

@@ -1,0 +1,48 @@
+#pragma once
+// The fluid's linear solves through PETSc KSP, on one rank (PETSC_COMM_SELF).
+//   direct:      LU by MUMPS (robust; the 2D default).
+//   fieldsplit:  FGMRES preconditioned by an upper block-triangular Schur factorization
+//                [A B^T; B 0]: the velocity block by one hypre BoomerAMG V-cycle, the Schur complement
+//                by BoomerAMG on its "selfp" approximation B diag(A)^-1 B^T (the pressure Laplacian
+//                that dominates at the time steps of pulsatile flow). Iteration counts stay bounded
+//                as the mesh is refined; measured in tests/fluid-ns.
+// Extra PETSc options (e.g. "-ksp_monitor") can be appended; they apply to this solver only.
+#include "fluid-solver/ns/CsrMatrix.hpp"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+
+namespace systole::fluid::ns {
+
+enum class LinearSolverKind { Direct, FieldSplit };
+
+struct LinearSolverSettings {
+  LinearSolverKind kind = LinearSolverKind::Direct;
+  double relativeTolerance = 1e-10; ///< of the preconditioned residual (fieldsplit)
+  int maxIterations = 1000;
+  std::string extraOptions;         ///< PETSc options, without the solver's prefix
+};
+
+/// Initializes PETSc (and MPI) once per process; finalized at exit.
+void ensurePetscInitialized();
+
+class PetscLinearSolver {
+public:
+  /// `velocityUnknowns`: the first unknowns are velocities, the rest pressures (for fieldsplit).
+  PetscLinearSolver(const LinearSolverSettings& settings, int velocityUnknowns);
+  ~PetscLinearSolver();
+  PetscLinearSolver(const PetscLinearSolver&) = delete;
+  PetscLinearSolver& operator=(const PetscLinearSolver&) = delete;
+
+  /// Solves A x = b; returns the Krylov iteration count (1 for direct). Throws DataError when the
+  /// solve fails or does not converge, with PETSc's reason.
+  int solve(const CsrMatrix& matrix, const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace systole::fluid::ns

@@ -1,0 +1,84 @@
+// systole-fluid as a process: a standalone navier-stokes run with moving walls (2 steps of the
+// channel scene) exits 0 and writes watch-point rows with finite values and the XDMF field file;
+// --check validates a coupled participant; a misspelt key exits 2 naming the file, line and key.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kBin = SYSTOLE_BIN_DIR "/systole-fluid";
+
+std::string scene(const std::string& dir, const std::string& extraSetting, double end) {
+  std::ostringstream s;
+  s << "scene: fluid-test\ntime: {window: 0.005, end: " << end << "}\n"
+    << "participants:\n  Fluid:\n    solver: systole-fluid\n    model: navier-stokes\n"
+    << "    mesh: Fluid-Wall\n    settings:\n"
+    << "      mesh: " << SYSTOLE_SOURCE_DIR << "/meshes/fluid/channel.geo\n"
+    << "      density: 1060\n      viscosity: 0.0035\n      time-step: 0.005\n"
+    << "      boundaries:\n"
+    << "        inlet: {type: velocity-inlet, peak: 0.3, time: {type: ramp, duration: 0.01}}\n"
+    << "        outlet: {type: windkessel, resistance: 1.0e4, distal-resistance: 1.0e5, "
+       "compliance: 1.0e-5}\n"
+    << "        top: {type: wall}\n        bottom: {type: wall}\n"
+    << "      mesh-motion: {method: harmonic}\n"
+    << "      wall-motion: {group: top, amplitude: 2.0e-4, period: 0.04}\n"
+    << "      interface: {group: top, write: pressure}\n"
+    << "      output: {dir: " << dir << ", every: 1, watch: {mid: [0.05, 0.005, 0]}}\n"
+    << extraSetting;
+  const std::string path = dir + "/scene.yaml";
+  std::filesystem::create_directories(dir);
+  std::ofstream(path) << s.str();
+  return path;
+}
+
+int run(const std::string& arguments, const std::string& log) {
+  const int status = std::system(("timeout 100 " + kBin + " " + arguments + " > " + log + " 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+} // namespace
+
+TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and watch points") {
+  const std::string dir = std::filesystem::temp_directory_path() / "systole-fluid-standalone";
+  std::filesystem::remove_all(dir);
+  const std::string path = scene(dir, "", 0.01);
+  REQUIRE(run("--standalone " + path, dir + "/log.txt") == 0);
+  std::ifstream csv(dir + "/watch-mid.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 4); // header, t = 0 and two steps
+  // The last row: time 0.01 and a forward velocity below the inlet peak.
+  std::istringstream row(lines.back());
+  std::vector<double> values;
+  for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+  REQUIRE(values.size() == 4);
+  CHECK(values[0] == Approx(0.01));
+  CHECK(values[1] > 0.0);
+  CHECK(values[1] < 0.3);
+  for (double v : values) CHECK(std::isfinite(v));
+  CHECK(std::filesystem::exists(dir + "/fluid.xdmf"));
+  CHECK(slurp(dir + "/log.txt").find("min Jacobian") != std::string::npos);
+}
+
+TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 2") {
+  const std::string dir = std::filesystem::temp_directory_path() / "systole-fluid-check";
+  std::filesystem::remove_all(dir);
+  CHECK(run("--scene " + scene(dir, "", 0.01) + " --participant Fluid --check", dir + "/a.txt") == 0);
+  const std::string bad = scene(dir, "      time-stepp: 0.001\n", 0.01);
+  CHECK(run("--scene " + bad + " --participant Fluid --check", dir + "/b.txt") == 2);
+  const std::string message = slurp(dir + "/b.txt");
+  CHECK(message.find("time-stepp") != std::string::npos);
+  CHECK(message.find("scene.yaml:") != std::string::npos);
+}
