@@ -5,6 +5,7 @@
 // the CSV given by --csv (case,ours_s,peer_s,ratio,ours_mib,peer_mib).
 //
 //   scripts/bench fluid            (installs the Debian package openfoam when missing)
+//   systole-bench-fluid --csv F [--linear fieldsplit|direct]   (our linear solver; default fieldsplit)
 //
 // Peak memory: ours is this process's maximum resident set after our runs (before any OpenFOAM
 // process starts; it includes gmsh and PETSc), the peer's is pimpleFoam's, from wait4().
@@ -103,7 +104,8 @@ double peerSecondsPerStep(const std::string& log) {
   return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
 }
 
-Result runCase(const std::string& name, double size, const PipeCase& pipe, const std::string& root) {
+Result runCase(const std::string& name, double size, const PipeCase& pipe, const std::string& root,
+               LinearSolverKind linearKind) {
   Result result;
   result.name = name;
   const std::string dir = root + "/" + name;
@@ -117,7 +119,7 @@ Result runCase(const std::string& name, double size, const PipeCase& pipe, const
   settings.density = 1.0;
   settings.viscosity = pipe.kinematicViscosity;
   settings.nonlinearTolerance = 1e-6;
-  settings.linear.kind = LinearSolverKind::FieldSplit;
+  settings.linear.kind = linearKind;
   settings.linear.relativeTolerance = 1e-6;
   BoundaryCondition inlet;
   inlet.group = "inlet";
@@ -155,8 +157,18 @@ Result runCase(const std::string& name, double size, const PipeCase& pipe, const
 
 int main(int argc, char** argv) {
   std::string csv = "out/bench/fluid.csv";
+  // Our linear solver: fieldsplit (FGMRES + Schur/hypre, the 3D default) or direct (MUMPS).
+  LinearSolverKind linearKind = LinearSolverKind::FieldSplit;
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--csv" && i + 1 < argc) csv = argv[++i];
+    else if (std::string(argv[i]) == "--linear" && i + 1 < argc) {
+      const std::string kind = argv[++i];
+      if (kind != "fieldsplit" && kind != "direct") {
+        std::fprintf(stderr, "systole-bench-fluid: --linear must be fieldsplit or direct\n");
+        return 2;
+      }
+      linearKind = kind == "direct" ? LinearSolverKind::Direct : LinearSolverKind::FieldSplit;
+    }
   try {
     if (std::system("command -v pimpleFoam > /dev/null 2>&1") != 0) {
       std::cout << "installing the Debian package openfoam (pimpleFoam) ...\n";
@@ -171,7 +183,7 @@ int main(int argc, char** argv) {
     std::vector<Result> results;
     for (const auto& [name, size] : std::vector<std::pair<std::string, double>>{
              {"pipe-h0.2", 0.2}, {"pipe-h0.12", 0.12}})
-      results.push_back(runCase(name, size, pipe, root));
+      results.push_back(runCase(name, size, pipe, root, linearKind));
     std::ofstream out(csv);
     out << "case,ours_s,peer_s,ratio,ours_mib,peer_mib\n";
     std::printf("%-12s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
