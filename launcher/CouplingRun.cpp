@@ -34,10 +34,9 @@ std::string prefixed(const std::string& name, const std::string& line) {
 
 } // namespace
 
-CouplingRun::CouplingRun(const config::Scene& scene, std::string scenePath, std::string couplerExecutable,
+CouplingRun::CouplingRun(const config::Scene& scene, ParticipantCommand coupler,
                          std::vector<ParticipantCommand> participants, const LauncherOptions& options)
-    : scene_(scene), scenePath_(std::move(scenePath)), couplerExecutable_(std::move(couplerExecutable)),
-      participants_(std::move(participants)), options_(options),
+    : scene_(scene), couplerCommand_(std::move(coupler)), participants_(std::move(participants)), options_(options),
       display_(*options.out, options.terminal, options.progressInterval) {}
 
 int CouplingRun::execute() {
@@ -46,7 +45,7 @@ int CouplingRun::execute() {
   start_ = Clock::now();
   token_ = makeRunToken();
   try {
-    coupler_ = supervisor.start("coupler", couplerExecutable_, {scenePath_}, {{"SYSTOLE_TOKEN", token_}});
+    coupler_ = start(supervisor, couplerCommand_, {{"SYSTOLE_TOKEN", token_}});
   } catch (const Error& e) {
     fail(supervisor, e.what());
   }
@@ -77,12 +76,24 @@ void CouplingRun::startParticipants(Supervisor& supervisor) {
   for (const auto& command : participants_) {
     Environment environment{{"SYSTOLE_COUPLER", *address_}, {"SYSTOLE_TOKEN", token_}, {"SYSTOLE_PARTICIPANT", command.name}};
     try {
-      participantChildren_.push_back(supervisor.start(command.name, command.executable, command.args, environment));
+      participantChildren_.push_back(start(supervisor, command, environment));
     } catch (const Error& e) {
       fail(supervisor, "participant '" + command.name + "': " + e.what());
       return;
     }
   }
+}
+
+std::size_t CouplingRun::start(Supervisor& supervisor, const ParticipantCommand& command, Environment environment) {
+  if (!command.remote) return supervisor.start(command.name, command.executable, command.args, environment);
+  // Another host has another working directory and none of our environment: the run directory
+  // goes along, absolute (the filesystem is assumed shared, as for mpirun across hosts).
+  const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
+  std::error_code ec;
+  const auto dir = std::filesystem::absolute(overridden && *overridden ? overridden : scene_.output.dir, ec);
+  environment.push_back({"SYSTOLE_OUTPUT_DIR", dir.lexically_normal().string()});
+  const CommandLine line = placeOnHost(*command.remote, command.executable, command.args, environment);
+  return supervisor.start(command.name, line.executable, line.args, environment);
 }
 
 void CouplingRun::superviseUntilAllExited(Supervisor& supervisor, SignalPipe& signals) {

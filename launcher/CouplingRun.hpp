@@ -21,8 +21,9 @@ class SignalPipe;
 class CouplingRun {
 public:
   /// Borrows `scene` and `options` (their streams) for its lifetime.
-  CouplingRun(const config::Scene& scene, std::string scenePath, std::string couplerExecutable,
-              std::vector<ParticipantCommand> participants, const LauncherOptions& options);
+  /// `coupler` runs the coupler daemon (its args: the scene path).
+  CouplingRun(const config::Scene& scene, ParticipantCommand coupler, std::vector<ParticipantCommand> participants,
+              const LauncherOptions& options);
 
   /// Runs to the end; returns the launcher's exit code (see Launcher::run).
   int execute();
@@ -32,6 +33,8 @@ private:
 
   void waitForAddress(Supervisor& supervisor, SignalPipe& signals);
   void startParticipants(Supervisor& supervisor);
+  /// Starts `command` here or, when placed on a host, through the remote command.
+  std::size_t start(Supervisor& supervisor, const ParticipantCommand& command, Environment environment);
   void superviseUntilAllExited(Supervisor& supervisor, SignalPipe& signals);
   void closeOutput(Supervisor& supervisor, SignalPipe& signals);
   int conclude(Supervisor& supervisor);
@@ -48,8 +51,7 @@ private:
   double elapsed() const;
 
   const config::Scene& scene_;
-  std::string scenePath_;
-  std::string couplerExecutable_;
+  ParticipantCommand couplerCommand_;
   std::vector<ParticipantCommand> participants_;
   const LauncherOptions& options_;
   ProgressDisplay display_;

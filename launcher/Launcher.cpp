@@ -45,6 +45,13 @@ std::optional<std::vector<ParticipantCommand>> participantCommands(const config:
       const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
       const std::string dir = overridden && *overridden ? overridden : scene.output.dir;
       wrapForRanks(commands.back(), *participant, scene, absolutePath(dir), resolver);
+      if (!participant->host.empty()) {
+        const std::string& remote = participant->remoteCommand.empty() ? scene.coupler.remoteCommand
+                                                                        : participant->remoteCommand;
+        commands.back().remote = makeRemoteCommand(participant->host, remote,
+                                                   "participant '" + name + "' (host: " + participant->host + ")",
+                                                   resolver);
+      }
     } catch (const ConfigError& e) {
       err << e.what() << '\n';
       ok = false;
@@ -89,16 +96,19 @@ int Launcher::run(const std::string& scenePath) {
 int Launcher::run(const config::Scene& scene) {
   if (int code = check(scene); code != exitOk) return code;
   auto resolver = resolverFor(options_);
-  std::string coupler;
+  ParticipantCommand coupler{"coupler", "", {absolutePath(scene.file)}, std::nullopt};
   try {
-    coupler = resolver.resolve(options_.couplerExecutable, "the coupler", "executable");
+    coupler.executable = resolver.resolve(options_.couplerExecutable, "the coupler", "executable");
+    if (!scene.coupler.host.empty())
+      coupler.remote = makeRemoteCommand(scene.coupler.host, scene.coupler.remoteCommand,
+                                         "the coupler (host: " + scene.coupler.host + ")", resolver);
   } catch (const ConfigError& e) {
     *options_.err << e.what() << '\n' << std::flush;
     return exitFailure;
   }
   auto commands = participantCommands(scene, resolver, *options_.err);
   if (!commands) return exitConfigError; // a solver vanished since the check
-  CouplingRun run(scene, absolutePath(scene.file), coupler, std::move(*commands), options_);
+  CouplingRun run(scene, std::move(coupler), std::move(*commands), options_);
   return run.execute();
 }
 

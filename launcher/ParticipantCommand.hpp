@@ -1,8 +1,10 @@
 #pragma once
 // The command line that starts one participant, built from its scene entry.
 #include "ExecutableResolver.hpp"
+#include "RemoteCommand.hpp"
 #include "coupler/config/Scene.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,8 @@ struct ParticipantCommand {
   std::string name;       ///< participant name
   std::string executable; ///< resolved absolute path
   std::vector<std::string> args;
+  /// Set when the scene places it on a host (`host:`): started through the remote command.
+  std::optional<RemoteCommand> remote;
 };
 
 /// Resolves `solver:` and substitutes {scene} (with `scenePath`, which should be absolute, since

@@ -44,6 +44,10 @@ if(TARGET test_integration)
   catch_discover_tests(test_integration TEST_SPEC "[transport]" TEST_PREFIX "integration/mpi-port/"
     PROPERTIES LABELS integration TIMEOUT 120
     ENVIRONMENT "SYSTOLE_TEST_TRANSPORT=mpi-port;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # Across hosts (issue 8): network namespaces as hosts. Hidden ([.hosts]) from the run above;
+  # here on their own, reporting SKIP (exit 77) where the machine lets no test make namespaces.
+  catch_discover_tests(test_integration TEST_SPEC "[hosts]" TEST_PREFIX "integration/hosts/"
+    PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
 
 # Process-level tests run the real executables: build them first.

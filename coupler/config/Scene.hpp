@@ -49,6 +49,13 @@ struct CouplerSettings {
   double peerTimeout = 60.0;     ///< [s] silence (no frame, not even a heartbeat) that counts as lost
   double heartbeat = 1.0;        ///< [s] heartbeat period, < peerTimeout / 2
   long maxFrameMiB = 256;        ///< hard frame size limit
+  /// Where the launcher starts the coupler (`host:`); empty: on the launcher's own host.
+  std::string host;
+  /// How the launcher starts a process on another host (`remote-command:`), split into words
+  /// (no shell): `{host}` is replaced in any word; the word `{command}` becomes
+  /// `env SYSTOLE_...=... SOLVER ARGS...`, so the run's address and token reach the process even
+  /// through ssh, which does not forward the environment. A participant may override it.
+  std::string remoteCommand = "ssh {host} {command}";
 };
 
 struct ParticipantSettings {
@@ -61,6 +68,10 @@ struct ParticipantSettings {
   /// MPI ranks: 1 starts the solver directly; N > 1 starts it under `mpirun -np N`, and each
   /// rank registers its part of the interface mesh (concatenated in rank order by the coupler).
   int ranks = 1;
+  /// Where the launcher starts this participant (`host:`, through the remote command); empty: on
+  /// the launcher's host. With ranks > 1, mpirun itself runs there.
+  std::string host;
+  std::string remoteCommand; ///< `remote-command:`; empty: coupler.remote-command
   int line = 0; ///< line of the participant's key, for messages
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace systole::config {
 namespace detail {
@@ -111,7 +112,44 @@ bool isListenAddress(const std::string& text) {
   });
 }
 
+// A host as the remote command takes it: a name, an address, user@name (no spaces, no quotes).
+bool isHostName(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '-' || c == '_' || c == '@' || c == ':';
+  });
+}
+
+std::string loadHost(const Settings& node) {
+  const std::string host = node.string("");
+  if (node.isScalar() && !isHostName(host)) {
+    node.error("expected a host name (letters, digits, '.', '-', '_', '@', ':'), got '" + host + "'");
+    return ""; // reported; do not complain about its placement as well
+  }
+  return host;
+}
+
+// Split into words like the launcher does: {command} must be a word of its own (it becomes
+// several), {host} may sit inside one (user@{host}).
+std::string loadRemoteCommand(const Settings& node, const std::string& fallback) {
+  const std::string text = node.string(fallback);
+  if (!node.present() || !node.isScalar()) return text;
+  bool command = false, misplaced = false;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (word == "{command}") command = true;
+    else if (word.find("{command}") != std::string::npos) misplaced = true;
+  }
+  if (!command || misplaced || text.find("{host}") == std::string::npos) {
+    node.error("expected a command with {host} and {command} as a word of its own, e.g. "
+               "\"ssh {host} {command}\" or \"ip netns exec {host} {command}\", got '" + text + "'");
+  }
+  return text;
+}
+
 void loadCoupler(const Settings& coupler, CouplerSettings& out) {
+  if (const Settings host = coupler.child("host"); host.present()) out.host = loadHost(host);
+  out.remoteCommand = loadRemoteCommand(coupler.child("remote-command"), out.remoteCommand);
   const Settings listen = coupler.child("listen");
   out.listen = listen.string(out.listen);
   if (listen.isScalar() && out.listen != "mpi-port" && !isListenAddress(out.listen)) {
@@ -204,6 +242,9 @@ void loadParticipants(const Settings& participants, Scene& scene) {
       const Settings args = p.child("args");
       if (args.present()) out.args = args.strings();
       out.ranks = static_cast<int>(p.integer("ranks", out.ranks, Range::between(1, 4096)));
+      if (const Settings host = p.child("host"); host.present()) out.host = loadHost(host);
+      if (const Settings remote = p.child("remote-command"); remote.present())
+        out.remoteCommand = loadRemoteCommand(remote, "");
       // The solver validates its own settings; here they only need to be a mapping.
       const Settings settings = p.child("settings");
       if (settings.present() && !settings.isMap()) {
@@ -218,6 +259,36 @@ void loadParticipants(const Settings& participants, Scene& scene) {
   if (participants.isMap() && scene.participants.size() < 2) {
     participants.error("a scene couples at least 2 participants, got " +
                        std::to_string(scene.participants.size()));
+  }
+}
+
+// An address only the coupler's own host can reach (loopback), or one that names no host at all
+// (a wildcard bind reports 0.0.0.0), cannot be handed to a participant elsewhere.
+bool reachableFromOtherHosts(const std::string& listen) {
+  if (listen == "mpi-port") return false;
+  const std::string host = listen.substr(6, listen.rfind(':') - 6);
+  return host != "localhost" && host.rfind("127.", 0) != 0 && host != "[::1]" && host != "0.0.0.0" &&
+         host != "[::]";
+}
+
+// Participants on another host than the coupler's must be told an address they can reach.
+void checkPlacement(const Settings& root, const Scene& scene) {
+  const Settings listen = root.child("coupler").child("listen");
+  for (const auto& name : scene.participantOrder) {
+    const auto& participant = scene.participants.at(name);
+    if (participant.host == scene.coupler.host || reachableFromOtherHosts(scene.coupler.listen)) continue;
+    const std::string where = "participant '" + name + "' runs on " +
+                              (participant.host.empty() ? "the launcher's host" : "host '" + participant.host + "'") +
+                              ", the coupler on " +
+                              (scene.coupler.host.empty() ? "the launcher's host" : "host '" + scene.coupler.host + "'");
+    const std::string fix = scene.coupler.listen == "mpi-port"
+                                ? "mpi-port works on one host only; use tcp://ADDRESS:0"
+                                : "listen on an address of the coupler's host the others can reach, e.g. "
+                                  "tcp://10.77.0.1:0";
+    const Settings host = root.child("participants").child(name).child("host");
+    (listen.present() ? listen : host.present() ? host : root.child("coupler").child("host"))
+        .error(where + ", but coupler.listen is '" + scene.coupler.listen + "'; " + fix);
+    return; // one message says it
   }
 }
 
@@ -309,6 +380,7 @@ Scene build(const Settings& root) {
   loadTime(root.required("time"), scene.time);
   loadCoupler(root.child("coupler"), scene.coupler);
   loadParticipants(root.required("participants"), scene);
+  checkPlacement(root, scene);
   detail::loadCoupling(root.required("coupling"), scene);
   loadOutput(root.child("output"), scene);
   root.finish();
