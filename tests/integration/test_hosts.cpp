@@ -7,6 +7,7 @@
 //
 // Tagged [.hosts]: hidden from the plain integration run and registered separately as
 // integration/hosts/<case> with SKIP_RETURN_CODE 77, since making namespaces needs root.
+#include "support/Csv.hpp"
 #include "support/NetworkHosts.hpp"
 
 #include <fstream>
@@ -16,14 +17,6 @@ using namespace systole::test;
 namespace launcher = systole::launcher;
 
 namespace {
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void replaceAll(std::string& text, const std::string& key, const std::string& value) {
   for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))

@@ -2,6 +2,7 @@
 // against the same scene on 1 rank. Each rank registers a contiguous half of its mesh; the coupler
 // assembles the halves into the one mesh it maps. The arithmetic of the coupler does not depend
 // on how the mesh arrived (same vertex order, same values), so the results must be bitwise equal.
+#include "support/Csv.hpp"
 #include "support/Transport.hpp"
 
 #include <algorithm>
@@ -13,14 +14,6 @@ using namespace systole::test;
 namespace launcher = systole::launcher;
 
 namespace {
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// iterations.csv without its wall-clock column (the only column allowed to differ).
 std::string withoutWallTime(const std::string& csv) {

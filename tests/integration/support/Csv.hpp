@@ -1,5 +1,5 @@
 #pragma once
-// Output CSVs of a run (watch-*.csv, iterations.csv, trajectories) read back by column name.
+// Output files of a run read back: as text, or CSVs (watch-*.csv, iterations.csv) by column name.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -9,6 +9,15 @@
 #include <vector>
 
 namespace systole::test {
+
+/// The whole file as text; REQUIREs it to exist.
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 /// column name -> values per row; REQUIREs the file to exist.
 inline std::map<std::string, std::vector<double>> readCsv(const std::string& path) {
