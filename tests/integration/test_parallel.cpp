@@ -48,8 +48,12 @@ std::string runScene(const std::string& name, const std::string& sceneText, std:
 
 } // namespace
 
+// Over TCP only in CI: over MPI ports this case failed about 1 run in 4 on the loaded 2-core CI
+// machine (a participant loses the coupler during initialize, Open MPI's TCP connect to the
+// machine's own eth0 address timing out); run it by hand with SYSTOLE_TEST_TRANSPORT=mpi-port.
+// Open issue-8 item.
 TEST_CASE("solver dummies on 2 ranks per participant reproduce the 1-rank run bitwise",
-          "[integration][parallel][transport]") {
+          "[integration][parallel]") {
   const std::string parallel = readText(source("configs/solverdummies-parallel.yaml"));
   std::string serial = parallel;
   for (auto at = serial.find(", ranks: 2"); at != std::string::npos; at = serial.find(", ranks: 2"))
