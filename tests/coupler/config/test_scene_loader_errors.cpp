@@ -2,6 +2,8 @@
 #include "common/Error.hpp"
 #include "coupler/config/SceneLoader.hpp"
 
+#include "../support/SceneErrors.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -63,25 +65,11 @@ std::string editedAll(const std::vector<std::pair<std::string, std::string>>& ed
 
 // Every message of the ConfigError the text raises, one per line; fails when it loads.
 std::vector<std::string> errorsOf(const std::string& text) {
-  try {
-    loadSceneFromString(text, "t.yaml");
-  } catch (const systole::ConfigError& e) {
-    std::vector<std::string> lines;
-    std::istringstream in(e.what());
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  }
-  FAIL("the scene loaded without error");
-  return {};
+  return systole::test::sceneErrors(text, "t.yaml");
 }
 
 // The only message; fails when there is not exactly one.
-std::string errorOf(const std::string& text) {
-  const auto errors = errorsOf(text);
-  for (const auto& e : errors) UNSCOPED_INFO(e);
-  REQUIRE(errors.size() == 1);
-  return errors.front();
-}
+std::string errorOf(const std::string& text) { return systole::test::onlySceneError(text, "t.yaml"); }
 
 } // namespace
 

@@ -3,6 +3,8 @@
 #include "common/Error.hpp"
 #include "coupler/config/SceneLoader.hpp"
 
+#include "../support/SceneErrors.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -37,24 +39,8 @@ std::string scene(const std::string& exchange) {
 
 const ExchangeSettings& exchangeOf(const Scene& s) { return s.coupling.exchanges.at(1); }
 
-std::vector<std::string> errorsOf(const std::string& exchange) {
-  try {
-    loadSceneFromString(scene(exchange), "m.yaml");
-  } catch (const systole::ConfigError& e) {
-    std::vector<std::string> lines;
-    std::istringstream in(e.what());
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  }
-  FAIL("the scene loaded without error");
-  return {};
-}
-
 std::string errorOf(const std::string& exchange) {
-  const auto errors = errorsOf(exchange);
-  for (const auto& e : errors) UNSCOPED_INFO(e);
-  REQUIRE(errors.size() == 1);
-  return errors.front();
+  return systole::test::onlySceneError(scene(exchange), "m.yaml");
 }
 
 } // namespace
