@@ -10,13 +10,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 using systole::Participant;
 using systole::VertexID;
 
 namespace {
+// ctest runs each test case in its own process, two at a time: each writes its own scene.
 std::string writeScene() {
-  const auto dir = std::filesystem::temp_directory_path() / "systole-adapter-test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("systole-adapter-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = (dir / "scene.yaml").string();
   std::ofstream(path) << "scene: adapter-test\n"
