@@ -7,6 +7,10 @@
 # velocity enters the convective term (ALE). Implicit BDF2 with Newton, MUMPS direct solves.
 #
 #     build/bin/systole-fluid --standalone configs/fluid-channel-standalone.yaml
+#     mpirun -np 2 build/bin/systole-fluid --standalone configs/fluid-channel-standalone.yaml
+#
+# On N ranks every rank reads the whole mesh and assembles its part of the cells (recursive
+# bisection); the system is solved by PETSc over all ranks and rank 0 writes the output.
 #
 # Writes out/fluid-channel-standalone/fluid.xdmf (+ .h5: velocity, pressure, mesh displacement)
 # and watch-mid.csv, watch-outlet.csv.

@@ -2,6 +2,7 @@
 
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/fem/PetscSession.hpp"
 #include "fluid-solver/ns/FluidRunner.hpp"
 #include "systole/Participant.hpp"
 
@@ -11,6 +12,7 @@ namespace systole::fluid {
 namespace {
 
 void logStep(const ns::FluidRunner& runner, const ns::StepReport& report) {
+  if (fem::worldRank() != 0) return; // the ranks hold the same state: one log line per step
   const auto& q = runner.quality();
   log::info("t ", runner.solver().state().time, ": ", report.nonlinearIterations,
             " nonlinear / ", report.linearIterations, " linear iterations, ", report.seconds,
@@ -25,6 +27,9 @@ void runNavierStokesStandalone(const std::string& scenePath, const SceneParticip
   const double end = scene.child("time").requiredNumber("end", yaml::Range::positive());
   scene.errors().throwIfAny();
   ns::FluidRunner runner(settings);
+  if (fem::worldRank() == 0)
+    log::info("navier-stokes: ", runner.solver().mesh().cellCount(), " cells, ",
+              runner.solver().unknownCount(), " unknowns on ", fem::worldSize(), " MPI rank(s)");
   runner.writeOutput();
   while (runner.solver().state().time < end * (1 - 1e-12)) {
     const double t = runner.solver().state().time;
@@ -43,6 +48,10 @@ void runNavierStokesCoupled(const std::string& scenePath, const std::string& nam
     entry.settings.error("a coupled navier-stokes participant needs interface: {group: NAME}");
   entry.settings.errors().throwIfAny();
   if (check) return;
+  // Each rank would register the whole interface with the coupler: not supported yet.
+  if (fem::worldSize() > 1)
+    throw ConfigError(scenePath + ": participant '" + name + "' (navier-stokes) runs coupled on one "
+                      "rank only; remove its 'ranks:' setting (several ranks work with --standalone)");
   ns::FluidRunner runner(settings);
   const std::string mesh = entry.mesh;
   const std::string out = settings.writeTraction ? "Traction" : "Pressure";

@@ -94,3 +94,10 @@ target_link_libraries(systole-test-ring-dummy PRIVATE systole_adapter systole_co
 if(TARGET test_integration)
   add_dependencies(test_integration systole-test-ring-dummy)
 endif()
+
+# The prescribed-wall "solid" of the coupled navier-stokes test (test_fluid_coupled.cpp).
+add_executable(systole-test-wall-dummy integration/participants/wall_dummy.cpp)
+target_link_libraries(systole-test-wall-dummy PRIVATE systole_adapter systole_common)
+if(TARGET test_integration)
+  add_dependencies(test_integration systole-test-wall-dummy)
+endif()

@@ -6,7 +6,10 @@
 //
 //   scripts/bench fluid            (installs the Debian package openfoam when missing)
 //   systole-bench-fluid --csv F [--linear fieldsplit|direct]   (our linear solver; default fieldsplit)
+//                       [--petsc "OPTIONS"]   (PETSc options added to ours, e.g. -ksp_monitor)
 //
+// Time per step: CPU seconds on both sides (pimpleFoam's ExecutionTime is its CPU time; ours is
+// this process's CPU time around each step), first step excluded.
 // Peak memory: ours is this process's maximum resident set after our runs (before any OpenFOAM
 // process starts; it includes gmsh and PETSc), the peer's is pimpleFoam's, from wait4().
 // The two methods are not the same discretization: Taylor–Hood P2–P1 has ~10× the unknowns of the
@@ -22,6 +25,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +45,7 @@ struct Result {
   std::string name;
   double oursSeconds = 0, peerSeconds = 0, oursMib = 0, peerMib = 0;
   int unknowns = 0, cells = 0;
+  int nonlinear = 0, krylov = 0; // summed over the timed steps
 };
 
 // Pipe R = 0.5, L = 2 along z; writes `msh` (format 2.2 for gmshToFoam) and returns the mesh.
@@ -66,6 +71,14 @@ FluidMesh pipeMesh(double size, const std::string& msh) {
   FluidMesh mesh = fromGmshModel("bench pipe");
   gmsh::finalize();
   return mesh;
+}
+
+// CPU time of this process (all threads) [s]: what pimpleFoam's "ExecutionTime" reports for
+// itself, and far less sensitive than wall time to other load on a shared machine.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 double maxRssMib(int who) {
@@ -105,7 +118,7 @@ double peerSecondsPerStep(const std::string& log) {
 }
 
 Result runCase(const std::string& name, double size, const PipeCase& pipe, const std::string& root,
-               LinearSolverKind linearKind) {
+               LinearSolverKind linearKind, const std::string& petscOptions) {
   Result result;
   result.name = name;
   const std::string dir = root + "/" + name;
@@ -121,6 +134,7 @@ Result runCase(const std::string& name, double size, const PipeCase& pipe, const
   settings.nonlinearTolerance = 1e-6;
   settings.linear.kind = linearKind;
   settings.linear.relativeTolerance = 1e-6;
+  settings.linear.extraOptions = petscOptions;
   BoundaryCondition inlet;
   inlet.group = "inlet";
   inlet.kind = BoundaryCondition::Kind::VelocityInlet;
@@ -137,8 +151,12 @@ Result runCase(const std::string& name, double size, const PipeCase& pipe, const
     result.unknowns = solver.unknownCount();
     double total = 0;
     for (int n = 0; n < pipe.steps; ++n) {
+      const double before = cpuSeconds();
       const StepReport report = solver.step(pipe.dt);
-      if (n > 0) total += report.seconds; // first step excluded, as for the peer
+      if (n == 0) continue; // first step excluded, as for the peer
+      total += cpuSeconds() - before;
+      result.nonlinear += report.nonlinearIterations;
+      result.krylov += report.linearIterations;
     }
     result.oursSeconds = total / (pipe.steps - 1);
   }
@@ -159,8 +177,10 @@ int main(int argc, char** argv) {
   std::string csv = "out/bench/fluid.csv";
   // Our linear solver: fieldsplit (FGMRES + Schur/hypre, the 3D default) or direct (MUMPS).
   LinearSolverKind linearKind = LinearSolverKind::FieldSplit;
+  std::string petscOptions; // appended to our solver's defaults (e.g. to try preconditioners)
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--csv" && i + 1 < argc) csv = argv[++i];
+    else if (std::string(argv[i]) == "--petsc" && i + 1 < argc) petscOptions = argv[++i];
     else if (std::string(argv[i]) == "--linear" && i + 1 < argc) {
       const std::string kind = argv[++i];
       if (kind != "fieldsplit" && kind != "direct") {
@@ -183,7 +203,7 @@ int main(int argc, char** argv) {
     std::vector<Result> results;
     for (const auto& [name, size] : std::vector<std::pair<std::string, double>>{
              {"pipe-h0.2", 0.2}, {"pipe-h0.12", 0.12}})
-      results.push_back(runCase(name, size, pipe, root, linearKind));
+      results.push_back(runCase(name, size, pipe, root, linearKind, petscOptions));
     std::ofstream out(csv);
     out << "case,ours_s,peer_s,ratio,ours_mib,peer_mib\n";
     std::printf("%-12s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
@@ -195,6 +215,10 @@ int main(int argc, char** argv) {
                   r.unknowns, r.oursSeconds, r.peerSeconds, r.oursSeconds / r.peerSeconds,
                   r.oursMib, r.peerMib);
     }
+    for (const auto& r : results)
+      std::printf("%s: ours %.2f Newton iterations and %.1f Krylov iterations per step\n",
+                  r.name.c_str(), double(r.nonlinear) / (pipe.steps - 1),
+                  double(r.krylov) / (pipe.steps - 1));
     std::printf("wrote %s\n", csv.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include "common/Error.hpp"
 #include "common/fem/Mesh.hpp"
+#include "common/fem/PetscSession.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "common/fem/XdmfWriter.hpp"
 
@@ -14,6 +15,9 @@ namespace systole::fluid::ns {
 
 FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(settings) {
   FluidMesh mesh = readGmshFile(settings_.meshPath);
+  // MUMPS is the faster choice on 2D meshes, the field split on 3D ones (bench/fluid).
+  if (!settings_.linearSolverGiven)
+    settings_.flow.linear.kind = mesh.dim == 3 ? LinearSolverKind::FieldSplit : LinearSolverKind::Direct;
   solver_ = std::make_unique<NavierStokesSolver>(std::move(mesh), settings_.flow);
   const FluidMesh& reference = solver_->mesh();
   motion_ = std::make_unique<MeshMotion>(reference, settings_.motion);
@@ -25,7 +29,8 @@ FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(setting
   boundary_ = displacement_;
   quality_ = measureQuality(reference, reference.points);
 
-  if (settings_.outputEvery > 0 || !settings_.watchPoints.empty()) {
+  // Every rank holds the whole state (NavierStokesSolver.hpp): rank 0 alone writes the output.
+  if ((settings_.outputEvery > 0 || !settings_.watchPoints.empty()) && fem::worldRank() == 0) {
     std::filesystem::create_directories(settings_.outputDir);
     outputMesh_ = std::make_unique<fem::Mesh>();
     auto& out = *outputMesh_;

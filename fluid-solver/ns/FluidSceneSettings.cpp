@@ -107,6 +107,7 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
   flow.maxNonlinearIterations =
       static_cast<int>(settings.integer("max-nonlinear-iterations", 25, Range::atLeast(1)));
   flow.nonlinearTolerance = settings.number("nonlinear-tolerance", 1e-10, Range::positive());
+  result.linearSolverGiven = settings.child("linear-solver").present();
   flow.linear.kind =
       settings.child("linear-solver").choice({"direct", "fieldsplit"}, "direct") == "fieldsplit"
           ? LinearSolverKind::FieldSplit

@@ -8,7 +8,9 @@
 //     time-step: 1.0e-3                 # [s]; steps are cut to the coupling window
 //     time-scheme: bdf2                 # bdf1 | bdf2
 //     linearization: newton             # newton | picard
-//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre)
+//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre); default:
+//                                       # direct on triangles, fieldsplit on tetrahedra (measured
+//                                       # 2.6x faster on the 4 708-tet bench pipe, bench/fluid)
 //     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor"
 //     boundaries:                       # one entry per boundary physical group
 //       inlet:  {type: velocity-inlet, profile: parabolic, peak: 0.3,
@@ -55,6 +57,7 @@ struct FluidSceneSettings {
   std::string outputDir;
   int outputEvery = 0; ///< 0: no field output
   std::map<std::string, Eigen::Vector3d> watchPoints;
+  bool linearSolverGiven = false; ///< false: FluidRunner picks by the mesh's dimension
 
   /// Reads participants.<name>.settings; `model` is navier-stokes or stokes. Records every
   /// problem in the scene's error list and throws them together (ConfigError).

@@ -1,6 +1,12 @@
 #include "fluid-solver/ns/NavierStokesSolver.hpp"
 
 #include "common/Error.hpp"
+#include "common/fem/DistributedPetscSolver.hpp"
+#include "common/fem/Mesh.hpp"
+#include "common/fem/Partition.hpp"
+#include "common/fem/PetscSession.hpp"
+
+#include <petscsys.h>
 
 #include <algorithm>
 #include <chrono>
@@ -84,10 +90,54 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
       rows[dim_ * nodes + node] = pressureRow;
     }
   }
-  for (auto& row : rows) std::sort(row.begin(), row.end());
-  jacobian_ = std::make_unique<CsrMatrix>(rows);
+  auto pattern = std::make_shared<fem::SparsityPattern>();
+  pattern->rows = unknownCount();
+  pattern->rowStart.reserve(rows.size() + 1);
+  pattern->rowStart.push_back(0);
+  for (auto& row : rows) {
+    std::sort(row.begin(), row.end());
+    pattern->columns.insert(pattern->columns.end(), row.begin(), row.end());
+    pattern->rowStart.push_back(static_cast<int>(pattern->columns.size()));
+  }
+  jacobian_ = std::make_unique<fem::SparseMatrix>(std::move(pattern));
   buildCellSlots();
-  linearSolver_ = std::make_unique<PetscLinearSolver>(settings_.linear, dim_ * nodes);
+
+  rank_ = fem::worldRank();
+  ranks_ = fem::worldSize();
+  if (ranks_ == 1) {
+    ownedCells_.resize(mesh_.cellCount());
+    for (int c = 0; c < mesh_.cellCount(); ++c) ownedCells_[c] = c;
+    linearSolver_ = std::make_unique<PetscLinearSolver>(settings_.linear, dim_ * nodes);
+  } else {
+    // The partitioner works on a fem::Mesh: the same vertices and cells, one block.
+    fem::Mesh cells;
+    cells.dimension = dim_;
+    cells.coordinates.assign(mesh_.points.data(), mesh_.points.data() + 3 * mesh_.vertexCount());
+    cells.nodeTags.resize(mesh_.vertexCount());
+    fem::CellBlock block;
+    block.type = dim_ == 2 ? fem::CellType::Tri3 : fem::CellType::Tet4;
+    for (int c = 0; c < mesh_.cellCount(); ++c) {
+      for (int k = 0; k <= dim_; ++k) block.nodes.push_back(mesh_.cells[c][k]);
+      block.tags.push_back(static_cast<std::size_t>(c) + 1);
+    }
+    cells.cells.push_back(std::move(block));
+    const auto owner = fem::partitionCells(cells, ranks_).front();
+    for (int c = 0; c < mesh_.cellCount(); ++c)
+      if (owner[c] == rank_) ownedCells_.push_back(c);
+    // Field-split over ranks finds the pressure block by its zero diagonal (Taylor–Hood has no
+    // pressure–pressure term), since the distributed solver takes options only.
+    const std::string options =
+        settings_.linear.kind == LinearSolverKind::Direct
+            ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
+            : "-ksp_type fgmres -ksp_gmres_restart 200 -pc_type fieldsplit "
+              "-pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur "
+              "-pc_fieldsplit_schur_fact_type upper -pc_fieldsplit_schur_precondition selfp "
+              "-fieldsplit_0_ksp_type preonly -fieldsplit_0_pc_type hypre "
+              "-fieldsplit_1_ksp_type preonly -fieldsplit_1_pc_type hypre";
+    distributedSolver_ = std::make_unique<fem::DistributedPetscSolver>(
+        options + (settings_.linear.extraOptions.empty() ? "" : " " + settings_.linear.extraOptions),
+        settings_.linear.relativeTolerance);
+  }
 
   state_.vertices = mesh_.points;
   state_.previousVertices = mesh_.points;
@@ -206,7 +256,9 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   applyDirichlet(fixed, x, residual, jacobian_.get());
   const double initialResidual = residual.lpNorm<Eigen::Infinity>();
   for (int iteration = 1;; ++iteration) {
-    report.linearIterations += linearSolver_->solve(*jacobian_, -residual, update);
+    // Later Newton iterations of a step change the matrix little: the field split keeps the
+    // first iteration's preconditioner (its setup is a large share of a 3D solve).
+    report.linearIterations += linearSolve(-residual, update, iteration > 1);
     x += update;
     report.nonlinearIterations = iteration;
     // The residual without boundary rows is kept for the wall forces; with them, for convergence.
@@ -241,20 +293,34 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   return report;
 }
 
+int NavierStokesSolver::linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+                                    bool reusePreconditioner) {
+  if (linearSolver_) return linearSolver_->solve(*jacobian_, rhs, x, reusePreconditioner);
+  distributedSolver_->setOperator(*jacobian_);
+  distributedSolver_->solve(rhs, x);
+  return std::max(1, distributedSolver_->lastIterations());
+}
+
 void NavierStokesSolver::applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
-                                        Eigen::VectorXd& residual, CsrMatrix* jacobian) const {
+                                        Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const {
+  const auto& start = jacobian_->pattern().rowStart;
+  const auto& columns = jacobian_->pattern().columns;
+  // Over ranks the partial matrices are summed: rank 0 alone contributes the identity row.
+  const double diagonal = rank_ == 0 ? 1.0 : 0.0;
   for (int row = 0; row < unknownCount(); ++row) {
     if (std::isnan(fixed[row])) continue;
     residual[row] = x[row] - fixed[row];
-    if (jacobian) jacobian->setIdentityRow(row);
+    if (!jacobian) continue;
+    double* values = jacobian->values().data();
+    for (int k = start[row]; k < start[row + 1]; ++k) values[k] = columns[k] == row ? diagonal : 0.0;
   }
 }
 
 void NavierStokesSolver::buildCellSlots() {
   const int nodes = space_.nodeCount(), n2 = space_.cellNodeCount(), n1 = dim_ + 1;
   const int size = dim_ * n2 + n1, representatives = n2 + n1;
-  const auto& start = jacobian_->rowStart();
-  const auto& columns = jacobian_->columns();
+  const auto& start = jacobian_->pattern().rowStart;
+  const auto& columns = jacobian_->pattern().columns;
   cellSlots_.assign(static_cast<std::size_t>(mesh_.cellCount()) * representatives * size, 0);
   std::vector<int> global(size);
   for (int c = 0; c < mesh_.cellCount(); ++c) {
@@ -277,18 +343,22 @@ void NavierStokesSolver::buildCellSlots() {
 }
 
 void NavierStokesSolver::assemble(const TimeLevel& level, const Eigen::VectorXd& x,
-                                  Eigen::VectorXd& residual, CsrMatrix* jacobian) const {
+                                  Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const {
   residual.setZero(unknownCount());
   if (jacobian) jacobian->setZero();
   if (dim_ == 2) assembleCells(kernel2_, level, x, residual, jacobian);
   else assembleCells(kernel3_, level, x, residual, jacobian);
+  // Every rank gets the full residual; the Jacobian stays partial (summed by PETSc).
+  if (ranks_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, residual.data(), static_cast<int>(residual.size()), MPI_DOUBLE,
+                  MPI_SUM, PETSC_COMM_WORLD);
   addBoundaryTractions(level, residual);
 }
 
 template <int Dim>
 void NavierStokesSolver::assembleCells(const TaylorHoodKernel<Dim>& kernel, const TimeLevel& level,
                                        const Eigen::VectorXd& x, Eigen::VectorXd& residual,
-                                       CsrMatrix* jacobian) const {
+                                       fem::SparseMatrix* jacobian) const {
   using Kernel = TaylorHoodKernel<Dim>;
   constexpr int n2 = Kernel::kVelocityNodes, n1 = Kernel::kPressureNodes, size = Kernel::kSize;
   const int nodes = space_.nodeCount();
@@ -304,9 +374,9 @@ void NavierStokesSolver::assembleCells(const TaylorHoodKernel<Dim>& kernel, cons
   typename Kernel::Corners corners;
   typename Kernel::Pressures p;
   std::array<int, size> global{};
-  const int* rowStart = jacobian ? jacobian->rowStart().data() : nullptr;
+  const int* rowStart = jacobian ? jacobian->pattern().rowStart.data() : nullptr;
   double* values = jacobian ? jacobian->values().data() : nullptr;
-  for (int c = 0; c < mesh_.cellCount(); ++c) {
+  for (int c : ownedCells_) {
     const auto& cellNodes = space_.cellNodes()[c];
     for (int a = 0; a < n2; ++a) {
       const int node = cellNodes[a];

@@ -10,7 +10,15 @@
 // The mesh moves by vertex positions given to step(); edge nodes follow (straight cells). The
 // mesh velocity is the BDF derivative of the node positions with the same coefficients as the
 // flow, so walls and fluid share one consistent velocity.
-#include "fluid-solver/ns/CsrMatrix.hpp"
+//
+// Parallel (under mpirun, PETSC_COMM_WORLD of more than one rank): the mesh is replicated on
+// every rank and its cells are partitioned by fem::partitionCells; each rank assembles its own
+// cells only, residuals are summed over the ranks (every rank holds the full vector), and the
+// partial Jacobians are summed into one distributed MatMPIAIJ by fem::DistributedPetscSolver,
+// which returns the full Newton update on every rank. So every rank holds the whole state
+// (replicated, not distributed: memory does not shrink with the rank count), and the work that
+// is split is the cell assembly and the linear solve.
+#include "common/fem/SparseMatrix.hpp"
 #include "fluid-solver/ns/FluidMesh.hpp"
 #include "fluid-solver/ns/NavierStokesSettings.hpp"
 #include "fluid-solver/ns/P2Space.hpp"
@@ -20,6 +28,10 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace systole::fem {
+class LinearSolver;
+}
 
 namespace systole::fluid::ns {
 
@@ -90,13 +102,14 @@ private:
   };
   StepReport solve(const TimeLevel& level);
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
-                CsrMatrix* jacobian) const;
+                fem::SparseMatrix* jacobian) const;
   template <int Dim>
   void assembleCells(const TaylorHoodKernel<Dim>& kernel, const TimeLevel& level,
-                     const Eigen::VectorXd& x, Eigen::VectorXd& residual, CsrMatrix* jacobian) const;
+                     const Eigen::VectorXd& x, Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
   void buildCellSlots();
+  int linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reusePreconditioner);
   void applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
-                      Eigen::VectorXd& residual, CsrMatrix* jacobian) const;
+                      Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
   /// Dirichlet values per unknown (NaN where free) at the new level.
   Eigen::VectorXd dirichletValues(const TimeLevel& level) const;
@@ -116,12 +129,15 @@ private:
   TaylorHoodKernel<2> kernel2_;
   TaylorHoodKernel<3> kernel3_;
   std::map<std::string, std::vector<int>> facetOpposite_; // per group facet: opposite vertex
-  std::unique_ptr<CsrMatrix> jacobian_;
+  std::unique_ptr<fem::SparseMatrix> jacobian_;
   // Where each local Jacobian entry goes, built once with the pattern so that assembly does no
   // search: per cell and local row representative (velocity node a — all components share one
   // column layout — then each vertex), the offset of every local column within that CSR row.
   std::vector<int> cellSlots_;
-  std::unique_ptr<PetscLinearSolver> linearSolver_;
+  std::unique_ptr<PetscLinearSolver> linearSolver_;       // one rank
+  std::unique_ptr<fem::LinearSolver> distributedSolver_; // several ranks
+  int rank_ = 0, ranks_ = 1;
+  std::vector<int> ownedCells_; // the cells this rank assembles (all of them on one rank)
   FlowState state_;
   Eigen::VectorXd lastResidual_; // momentum residual without boundary rows, for forces
   bool pinPressure_ = false;

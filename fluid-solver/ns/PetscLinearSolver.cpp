@@ -39,10 +39,11 @@ struct PetscLinearSolver::Impl {
   IS velocity = nullptr, pressure = nullptr;
   int size = -1;
 
-  void create(const CsrMatrix& csr) {
+  void create(const fem::SparseMatrix& csr) {
     size = csr.rows();
-    std::vector<PetscInt> rows(csr.rowStart().begin(), csr.rowStart().end());
-    std::vector<PetscInt> columns(csr.columns().begin(), csr.columns().end());
+    const auto& pattern = csr.pattern();
+    std::vector<PetscInt> rows(pattern.rowStart.begin(), pattern.rowStart.end());
+    std::vector<PetscInt> columns(pattern.columns.begin(), pattern.columns.end());
     check(MatCreate(PETSC_COMM_SELF, &matrix), "MatCreate");
     check(MatSetSizes(matrix, size, size, size, size), "MatSetSizes");
     check(MatSetType(matrix, MATSEQAIJ), "MatSetType");
@@ -91,7 +92,7 @@ struct PetscLinearSolver::Impl {
 
   // The matrix was preallocated from this very CSR pattern (sorted columns, every entry stored),
   // so PETSc's value array has the same layout: copy it instead of inserting row by row.
-  void update(const CsrMatrix& csr) {
+  void update(const fem::SparseMatrix& csr) {
     MatInfo info;
     check(MatGetInfo(matrix, MAT_LOCAL, &info), "MatGetInfo");
     if (static_cast<std::size_t>(info.nz_used) != csr.values().size())
@@ -122,10 +123,15 @@ PetscLinearSolver::PetscLinearSolver(const LinearSolverSettings& settings, int v
 
 PetscLinearSolver::~PetscLinearSolver() = default;
 
-int PetscLinearSolver::solve(const CsrMatrix& csr, const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+int PetscLinearSolver::solve(const fem::SparseMatrix& csr, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+                             bool reusePreconditioner) {
   auto& m = *impl_;
+  const bool reuse = reusePreconditioner && m.size >= 0 &&
+                     m.settings.kind == LinearSolverKind::FieldSplit;
   if (m.size < 0) m.create(csr);
   else m.update(csr);
+  check(KSPSetReusePreconditioner(m.ksp, reuse ? PETSC_TRUE : PETSC_FALSE),
+        "KSPSetReusePreconditioner");
   check(KSPSetOperators(m.ksp, m.matrix, m.matrix), "KSPSetOperators");
   PetscScalar* values;
   check(VecGetArray(m.b, &values), "VecGetArray");

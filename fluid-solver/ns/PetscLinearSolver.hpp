@@ -1,5 +1,6 @@
 #pragma once
-// The fluid's linear solves through PETSc KSP, on one rank (PETSC_COMM_SELF).
+// The fluid's linear solves through PETSc KSP, on one rank (PETSC_COMM_SELF); over several ranks
+// the solver uses fem::DistributedPetscSolver instead (NavierStokesSolver.hpp).
 //   direct:      LU by MUMPS (robust; the 2D default).
 //   fieldsplit:  FGMRES preconditioned by an upper block-triangular Schur factorization
 //                [A B^T; B 0]: the velocity block by one hypre BoomerAMG V-cycle, the Schur complement
@@ -7,7 +8,7 @@
 //                that dominates at the time steps of pulsatile flow). Iteration counts stay bounded
 //                as the mesh is refined; measured in tests/fluid-ns.
 // Extra PETSc options (e.g. "-ksp_monitor") can be appended; they apply to this solver only.
-#include "fluid-solver/ns/CsrMatrix.hpp"
+#include "common/fem/SparseMatrix.hpp"
 
 #include <Eigen/Dense>
 
@@ -37,8 +38,11 @@ public:
   PetscLinearSolver& operator=(const PetscLinearSolver&) = delete;
 
   /// Solves A x = b; returns the Krylov iteration count (1 for direct). Throws DataError when the
-  /// solve fails or does not converge, with PETSc's reason.
-  int solve(const CsrMatrix& matrix, const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  /// solve fails or does not converge, with PETSc's reason. `reusePreconditioner` (fieldsplit
+  /// only; ignored for direct, where it would change the answer) keeps the preconditioner built
+  /// for the previous matrix: the Krylov solve still uses the new matrix, to the same tolerance.
+  int solve(const fem::SparseMatrix& matrix, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+            bool reusePreconditioner = false);
 
 private:
   struct Impl;

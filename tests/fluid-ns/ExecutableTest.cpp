@@ -3,6 +3,8 @@
 // --check validates a coupled participant; a misspelt key exits 2 naming the file, line and key.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -51,7 +53,8 @@ std::string slurp(const std::string& path) {
 } // namespace
 
 TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and watch points") {
-  const std::string dir = std::filesystem::temp_directory_path() / "systole-fluid-standalone";
+  const std::string dir = std::filesystem::temp_directory_path() /
+                          ("systole-fluid-standalone-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   const std::string path = scene(dir, "", 0.01);
   REQUIRE(run("--standalone " + path, dir + "/log.txt") == 0);
@@ -70,10 +73,12 @@ TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and wat
   for (double v : values) CHECK(std::isfinite(v));
   CHECK(std::filesystem::exists(dir + "/fluid.xdmf"));
   CHECK(slurp(dir + "/log.txt").find("min Jacobian") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 2") {
-  const std::string dir = std::filesystem::temp_directory_path() / "systole-fluid-check";
+  const std::string dir = std::filesystem::temp_directory_path() /
+                          ("systole-fluid-check-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   CHECK(run("--scene " + scene(dir, "", 0.01) + " --participant Fluid --check", dir + "/a.txt") == 0);
   const std::string bad = scene(dir, "      time-stepp: 0.001\n", 0.01);
@@ -81,4 +86,5 @@ TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 
   const std::string message = slurp(dir + "/b.txt");
   CHECK(message.find("time-stepp") != std::string::npos);
   CHECK(message.find("scene.yaml:") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }
