@@ -74,6 +74,10 @@ if(TARGET systole_solid_fe)
   endif()
   # Fine-mesh and long-time solid cases (minutes): not run in CI.
   systole_test(solid-fe-long LIBS systole_solid_fe LABELS long)
+    # CoupledTest: `systole run` with the coupler and a participant writing a prescribed pressure.
+    add_executable(systole-test-pressure-writer solid-fe/participants/pressure_writer.cpp)
+    target_link_libraries(systole-test-pressure-writer PRIVATE systole_adapter systole_common)
+    add_dependencies(test_solid_fe systole systole-coupler systole-test-pressure-writer)
 endif()
 if(TARGET systole_fluid_ns)
   systole_test(fluid-ns LIBS systole_fluid_ns)

@@ -1,6 +1,6 @@
 // systole-bench-solid: solid-fe against CalculiX on the same mesh (issue 6).
 //
-//   scripts/bench solid [--radial N --hoop N --axial N] [--solvers cholmod,hypre,mumps,cholmod-tol1e-4]
+//   scripts/bench solid [--radial N --hoop N --axial N] [--solvers cholmod,umfpack,hypre,mumps,...]
 //
 // A quarter of a thick tube wall (a = 1, b = 1.5, L = 2; E = 2.1e5, ν = 0.3) of structured Hex8
 // cells, 2×2×2 Gauss points in both codes (CalculiX C3D8 = full integration, no incompatible
@@ -45,15 +45,23 @@ struct LinearSolverChoice {
   std::string newton; ///< extra newton settings ("" = solid-fe defaults, 1e-8)
 };
 
+// solid-fe's tangent includes the follower-pressure load stiffness: its symmetric part with
+// CHOLMOD/CG (exact here: uniform pressure, the bore's edges on symmetry planes), all of it with
+// UMFPACK or MUMPS LU ("-full"); "-noload" drops it (Newton then converges linearly).
 const std::vector<LinearSolverChoice> allSolvers{
     {"cholmod", "cholmod", "", ""},
+    {"umfpack", "umfpack", "", ""},
+    {"mumps-full", "petsc", "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps", "{load-stiffness: full}"},
+    {"cholmod-noload", "cholmod", "", "{load-stiffness: off}"},
     {"hypre", "petsc", "-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg -ksp_rtol 1e-10", ""},
     {"mumps", "petsc", "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps", ""},
     // CalculiX stops at a residual of 0.5 % of the average force; solid-fe's default 1e-8 costs
     // extra iterations: this row loosens it to 1e-4 (the answer moves by < 1e-5 relative).
     {"cholmod-tol1e-4", "cholmod", "", "{residual-tolerance: 1e-4, increment-tolerance: 1e-4}"}};
 
-const std::vector<std::string> oneThread{"OMP_NUM_THREADS=1", "OPENBLAS_NUM_THREADS=1",
+// OMP_THREAD_LIMIT: CHOLMOD asks for 4 OpenMP threads in its supernodal loops whatever
+// OMP_NUM_THREADS says (num_threads clause); only the limit holds it to one.
+const std::vector<std::string> oneThread{"OMP_NUM_THREADS=1", "OMP_THREAD_LIMIT=1", "OPENBLAS_NUM_THREADS=1",
                                          "CCX_NPROC_EQUATION_SOLVER=1", "CCX_NPROC_STIFFNESS=1",
                                          "CCX_NPROC_RESULTS=1", "NUMBER_OF_CPUS=1"};
 
@@ -145,7 +153,7 @@ int parseInt(int argc, char** argv, int& i) {
 int main(int argc, char** argv) {
   try {
     TubeCase c;
-    std::string csvPath = "out/bench/solid.csv", solverList = "cholmod,hypre,mumps,cholmod-tol1e-4";
+    std::string csvPath = "out/bench/solid.csv", solverList = "cholmod,umfpack,hypre,mumps,cholmod-tol1e-4";
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg == "--csv" && i + 1 < argc) csvPath = argv[++i];
@@ -155,12 +163,12 @@ int main(int argc, char** argv) {
       else if (arg == "--solvers" && i + 1 < argc) solverList = argv[++i];
       else throw std::invalid_argument("unknown argument '" + arg +
                                        "'; usage: systole-bench-solid [--csv PATH] [--radial N] "
-                                       "[--hoop N] [--axial N] [--solvers cholmod,hypre,mumps,cholmod-tol1e-4]");
+                                       "[--hoop N] [--axial N] [--solvers cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4]");
     }
     std::vector<LinearSolverChoice> solvers;
     for (const auto& s : allSolvers)
       if (("," + solverList + ",").find("," + s.name + ",") != std::string::npos) solvers.push_back(s);
-    if (solvers.empty()) throw std::invalid_argument("--solvers: choose from cholmod,hypre,mumps,cholmod-tol1e-4");
+    if (solvers.empty()) throw std::invalid_argument("--solvers: choose from cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4");
     ensureCalculix();
     const fs::path exe = fs::canonical("/proc/self/exe").parent_path() / "systole-solid";
     if (!fs::exists(exe)) throw std::runtime_error(exe.string() + " missing: build target systole-solid");

@@ -1,57 +1,33 @@
 #include "common/fem/DistributedPetscSolver.hpp"
 
-#include "common/Error.hpp"
+#include "common/fem/PetscKsp.hpp"
 #include "common/fem/PetscSession.hpp"
 
-#include <petscksp.h>
-
 namespace systole::fem {
-namespace {
 
-void check(PetscErrorCode code, const char* what) {
-  if (code != 0) throw Error(std::string("PETSc failed in ") + what + " (error " + std::to_string(code) + ")");
-}
-
-} // namespace
+using petsc::check;
 
 struct DistributedPetscSolver::State {
-  PetscOptions options = nullptr;
-  KSP ksp = nullptr;
+  State(const std::string& options, double tolerance) : ksp(PETSC_COMM_WORLD, options, tolerance) {}
+  petsc::Ksp ksp;
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr, all = nullptr;
   VecScatter toAll = nullptr;
   const SparsityPattern* pattern = nullptr;
   std::shared_ptr<const SparsityPattern> keepAlive;
   PetscInt first = 0, last = 0;
-  int iterations = 0;
 };
 
 DistributedPetscSolver::DistributedPetscSolver(const std::string& options, double relativeTolerance)
-    : state_(std::make_unique<State>()), options_(options) {
-  ensurePetsc();
-  State& s = *state_;
-  check(PetscOptionsCreate(&s.options), "PetscOptionsCreate");
-  if (PetscOptionsInsertString(s.options, options.c_str()) != 0) {
-    PetscOptionsDestroy(&s.options);
-    throw ConfigError("linear solver: PETSc cannot parse the options '" + options + "'");
-  }
-  check(KSPCreate(PETSC_COMM_WORLD, &s.ksp), "KSPCreate");
-  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(s.ksp), s.options), "SetOptions");
-  check(KSPSetTolerances(s.ksp, relativeTolerance, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
-  PC pc;
-  check(KSPGetPC(s.ksp, &pc), "KSPGetPC");
-  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(pc), s.options), "SetOptions");
-}
+    : state_(std::make_unique<State>(options, relativeTolerance)), options_(options) {}
 
 DistributedPetscSolver::~DistributedPetscSolver() {
   State& s = *state_;
-  if (s.ksp) KSPDestroy(&s.ksp);
   if (s.A) MatDestroy(&s.A);
   if (s.b) VecDestroy(&s.b);
   if (s.x) VecDestroy(&s.x);
   if (s.all) VecDestroy(&s.all);
   if (s.toAll) VecScatterDestroy(&s.toAll);
-  if (s.options) PetscOptionsDestroy(&s.options);
 }
 
 void DistributedPetscSolver::setOperator(const SparseMatrix& matrix) {
@@ -59,6 +35,11 @@ void DistributedPetscSolver::setOperator(const SparseMatrix& matrix) {
   const auto& pattern = matrix.pattern();
   const PetscInt n = pattern.rows;
   if (s.pattern != &pattern) {
+    if (s.A) MatDestroy(&s.A);
+    if (s.b) VecDestroy(&s.b);
+    if (s.x) VecDestroy(&s.x);
+    if (s.all) VecDestroy(&s.all);
+    if (s.toAll) VecScatterDestroy(&s.toAll);
     const int rank = worldRank(), size = worldSize();
     s.first = static_cast<PetscInt>(static_cast<long long>(n) * rank / size);
     s.last = static_cast<PetscInt>(static_cast<long long>(n) * (rank + 1) / size);
@@ -72,22 +53,26 @@ void DistributedPetscSolver::setOperator(const SparseMatrix& matrix) {
     check(MatCreateAIJ(PETSC_COMM_WORLD, s.last - s.first, s.last - s.first, n, n, 0,
                        diagonal.data(), 0, offDiagonal.data(), &s.A),
           "MatCreateAIJ");
-    // TODO: the preallocation above misses some entries under mpirun (not yet understood); let
-    // PETSc allocate them rather than fail. Costs assembly time on the first operator only.
-    check(MatSetOption(s.A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE), "MatSetOption");
+    check(MatSetOption(s.A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
     check(MatCreateVecs(s.A, &s.x, &s.b), "MatCreateVecs");
     check(VecScatterCreateToAll(s.x, &s.toAll, &s.all), "VecScatterCreateToAll");
     s.pattern = &pattern;
     s.keepAlive = matrix.sharedPattern();
   }
   check(MatZeroEntries(s.A), "MatZeroEntries");
+  // Each rank sends the nonzeros of its part for rows others own (skipping the zeros of rows its
+  // cells do not touch keeps the traffic to the partition boundary), but sets EVERY pattern
+  // entry of its own rows, zeros included. Otherwise the first assembly, which compresses away
+  // preallocated slots nobody set, loses entries that are zero in the first operator (e.g. the
+  // cross-component blocks of a mass matrix) and a later operator would need new nonzeros.
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> values;
   for (PetscInt r = 0; r < n; ++r) {
+    const bool own = r >= s.first && r < s.last;
     cols.clear();
     values.clear();
     for (int k = pattern.rowStart[r]; k < pattern.rowStart[r + 1]; ++k) {
-      if (matrix.values()[k] == 0.0) continue; // rows this rank's cells do not touch
+      if (!own && matrix.values()[k] == 0.0) continue;
       cols.push_back(pattern.columns[k]);
       values.push_back(matrix.values()[k]);
     }
@@ -98,10 +83,7 @@ void DistributedPetscSolver::setOperator(const SparseMatrix& matrix) {
   }
   check(MatAssemblyBegin(s.A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(s.A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  check(KSPSetOperators(s.ksp, s.A, s.A), "KSPSetOperators");
-  check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
-  if (KSPSetUp(s.ksp) != 0)
-    throw DataError("petsc: solver setup failed with options '" + options_ + "'");
+  s.ksp.setOperator(s.A);
 }
 
 void DistributedPetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
@@ -110,16 +92,7 @@ void DistributedPetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& 
   check(VecGetArray(s.b, &data), "VecGetArray");
   for (PetscInt i = s.first; i < s.last; ++i) data[i - s.first] = rhs[i];
   check(VecRestoreArray(s.b, &data), "VecRestoreArray");
-  if (KSPSolve(s.ksp, s.b, s.x) != 0)
-    throw DataError("petsc: KSPSolve failed with options '" + options_ + "'");
-  KSPConvergedReason reason;
-  check(KSPGetConvergedReason(s.ksp, &reason), "KSPGetConvergedReason");
-  PetscInt its = 0;
-  KSPGetIterationNumber(s.ksp, &its);
-  s.iterations = static_cast<int>(its);
-  if (reason < 0)
-    throw DataError("petsc: the linear solve diverged (" + std::string(KSPConvergedReasons[reason]) +
-                    ") with options '" + options_ + "'");
+  s.ksp.solve(s.b, s.x);
   check(VecScatterBegin(s.toAll, s.x, s.all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
   check(VecScatterEnd(s.toAll, s.x, s.all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
   const PetscScalar* out;
@@ -129,6 +102,6 @@ void DistributedPetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& 
   check(VecRestoreArrayRead(s.all, &out), "VecRestoreArrayRead");
 }
 
-int DistributedPetscSolver::lastIterations() const { return state_->iterations; }
+int DistributedPetscSolver::lastIterations() const { return state_->ksp.iterations(); }
 
 } // namespace systole::fem

@@ -2,6 +2,7 @@
 // Solvers for the assembled global system A x = b. Two implementations behind one interface:
 //  - "cholmod": SuiteSparse CHOLMOD supernodal Cholesky, the fast direct choice on one rank for
 //    symmetric positive definite matrices (elasticity tangents away from buckling);
+//  - "umfpack": SuiteSparse UMFPACK LU, one rank, any square matrix (non-symmetric tangents);
 //  - "petsc": a PETSc KSP configured by a PETSc option string, e.g.
 //      "-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg"
 //      "-ksp_type gmres -pc_type hypre"
@@ -19,7 +20,7 @@
 namespace systole::fem {
 
 struct LinearSolverOptions {
-  std::string kind = "cholmod"; ///< "cholmod", "petsc" or "petsc-mpi"
+  std::string kind = "cholmod"; ///< "cholmod", "umfpack", "petsc" or "petsc-mpi"
   std::string petscOptions = "-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg";
   double relativeTolerance = 1e-10; ///< for iterative KSPs (-ksp_rtol in the string wins)
 };

@@ -1,53 +1,28 @@
 #include "common/fem/PetscSolver.hpp"
 
-#include "common/Error.hpp"
-#include "common/fem/PetscSession.hpp"
-
-#include <petscksp.h>
+#include "common/fem/PetscKsp.hpp"
 
 namespace systole::fem {
-namespace {
 
-void check(PetscErrorCode code, const char* what) {
-  if (code != 0) throw Error(std::string("PETSc failed in ") + what + " (error " + std::to_string(code) + ")");
-}
-
-} // namespace
+using petsc::check;
 
 struct PetscSolver::State {
-  PetscOptions options = nullptr;
-  KSP ksp = nullptr;
+  State(const std::string& options, double tolerance) : ksp(PETSC_COMM_SELF, options, tolerance) {}
+  petsc::Ksp ksp;
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr;
   const SparsityPattern* pattern = nullptr;
   std::shared_ptr<const SparsityPattern> keepAlive;
-  int iterations = 0;
 };
 
 PetscSolver::PetscSolver(const std::string& options, double relativeTolerance)
-    : state_(std::make_unique<State>()), options_(options) {
-  ensurePetsc();
-  State& s = *state_;
-  check(PetscOptionsCreate(&s.options), "PetscOptionsCreate");
-  if (PetscOptionsInsertString(s.options, options.c_str()) != 0) {
-    PetscOptionsDestroy(&s.options);
-    throw ConfigError("linear solver: PETSc cannot parse the options '" + options + "'");
-  }
-  check(KSPCreate(PETSC_COMM_SELF, &s.ksp), "KSPCreate");
-  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(s.ksp), s.options), "SetOptions");
-  check(KSPSetTolerances(s.ksp, relativeTolerance, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
-  PC pc;
-  check(KSPGetPC(s.ksp, &pc), "KSPGetPC");
-  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(pc), s.options), "SetOptions");
-}
+    : state_(std::make_unique<State>(options, relativeTolerance)), options_(options) {}
 
 PetscSolver::~PetscSolver() {
   State& s = *state_;
-  if (s.ksp) KSPDestroy(&s.ksp);
   if (s.A) MatDestroy(&s.A);
   if (s.b) VecDestroy(&s.b);
   if (s.x) VecDestroy(&s.x);
-  if (s.options) PetscOptionsDestroy(&s.options);
 }
 
 void PetscSolver::setOperator(const SparseMatrix& matrix) {
@@ -76,10 +51,7 @@ void PetscSolver::setOperator(const SparseMatrix& matrix) {
   }
   check(MatAssemblyBegin(s.A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(s.A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  check(KSPSetOperators(s.ksp, s.A, s.A), "KSPSetOperators");
-  check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
-  if (KSPSetUp(s.ksp) != 0)
-    throw DataError("petsc: solver setup failed with options '" + options_ + "'");
+  s.ksp.setOperator(s.A);
 }
 
 void PetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
@@ -88,16 +60,7 @@ void PetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
   check(VecGetArray(s.b, &data), "VecGetArray");
   for (Eigen::Index i = 0; i < rhs.size(); ++i) data[i] = rhs[i];
   check(VecRestoreArray(s.b, &data), "VecRestoreArray");
-  if (KSPSolve(s.ksp, s.b, s.x) != 0)
-    throw DataError("petsc: KSPSolve failed with options '" + options_ + "'");
-  KSPConvergedReason reason;
-  check(KSPGetConvergedReason(s.ksp, &reason), "KSPGetConvergedReason");
-  PetscInt its = 0;
-  KSPGetIterationNumber(s.ksp, &its);
-  s.iterations = static_cast<int>(its);
-  if (reason < 0)
-    throw DataError("petsc: the linear solve diverged (" + std::string(KSPConvergedReasons[reason]) +
-                    ") with options '" + options_ + "'; try a direct solver or another preconditioner");
+  s.ksp.solve(s.b, s.x);
   const PetscScalar* out;
   check(VecGetArrayRead(s.x, &out), "VecGetArrayRead");
   solution.resize(rhs.size());
@@ -105,7 +68,6 @@ void PetscSolver::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution) {
   check(VecRestoreArrayRead(s.x, &out), "VecRestoreArrayRead");
 }
 
-int PetscSolver::lastIterations() const { return state_->iterations; }
-
+int PetscSolver::lastIterations() const { return state_->ksp.iterations(); }
 
 } // namespace systole::fem

@@ -80,6 +80,19 @@ void SparseMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const 
   }
 }
 
+void SparseMatrix::symmetrize() {
+  for (int r = 0; r < rows(); ++r) {
+    for (int k = pattern_->rowStart[r]; k < pattern_->rowStart[r + 1]; ++k) {
+      const int c = pattern_->columns[k];
+      if (c <= r) continue;
+      const int t = pattern_->find(c, r);
+      assert(t >= 0 && "pattern not symmetric");
+      const double mean = 0.5 * (values_[k] + values_[t]);
+      values_[k] = values_[t] = mean;
+    }
+  }
+}
+
 void SparseMatrix::constrain(const std::vector<char>& fixed) {
   for (int r = 0; r < rows(); ++r) {
     for (int k = pattern_->rowStart[r]; k < pattern_->rowStart[r + 1]; ++k) {

@@ -41,6 +41,8 @@ public:
   void add(const std::vector<int>& dofs, const Eigen::MatrixXd& K);
   /// y = A x.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  /// A ← (A + Aᵀ)/2 (the pattern is symmetric: it comes from cells).
+  void symmetrize();
   /// Rows and columns of the dofs with fixed[dof] != 0 become those of the identity, which keeps a
   /// symmetric matrix symmetric (use with zero increments on those dofs).
   void constrain(const std::vector<char>& fixed);

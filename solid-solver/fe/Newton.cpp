@@ -17,6 +17,7 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
   double norm = R.norm();
   const double reference = std::max({loadNorm, norm, 1e-300});
   NewtonResult result;
+  result.residuals.push_back(norm);
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
     solver.setOperator(K);
     solver.solve(-R, du);
@@ -24,15 +25,19 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
     // s(α) = du · R(u + α du) is the slope of the energy, s(0) < 0. Accept α when the slope has
     // not turned strongly positive (|s| ≤ 0.8 |s0| or still downhill); otherwise take the secant
     // root of s between 0 and α. A step that inverts an element is halved.
+    // The full step is nearly always taken: its trial also assembles the tangent, so an
+    // accepted full step needs no second assembly at the new u.
     const double s0 = du.dot(R);
     double step = 1.0;
     Eigen::VectorXd trial;
-    bool accepted = false;
+    bool accepted = false, tangentAtTrial = false;
     for (int cut = 0; cut <= settings.maxLineSearch; ++cut) {
       trial = u + step * du;
       try {
-        evaluate(trial, trialR, nullptr);
+        tangentAtTrial = cut == 0;
+        evaluate(trial, trialR, tangentAtTrial ? &K : nullptr);
       } catch (const DataError&) { // e.g. an element turned inside out by a too long step
+        tangentAtTrial = false;
         step *= 0.5;
         continue;
       }
@@ -46,10 +51,12 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
     if (!accepted) throw DataError("newton: every line-search step inverts an element");
     u = trial;
     const double increment = step * du.norm();
-    evaluate(u, R, &K);
+    if (tangentAtTrial) R = trialR;
+    else evaluate(u, R, &K);
     norm = R.norm();
     result.iterations = iteration;
     result.residual = norm;
+    result.residuals.push_back(norm);
     log::debug("newton ", iteration, " |R| ", norm, " |du| ", increment, " step ", step);
     if (norm <= settings.residualTolerance * reference &&
         increment <= settings.incrementTolerance * std::max(u.norm(), 1e-300)) {

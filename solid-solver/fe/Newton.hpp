@@ -6,12 +6,14 @@
 // where `reference` is the norm of the load (given) or the first residual, whichever is larger.
 // or when the increment reaches round-off (1e-13 ‖u‖: ‖R‖ has hit its floor). The line search
 // works on the energy slope along Δu (secant steps) and halves steps that invert an element, up
-// to `maxLineSearch` times.
+// to `maxLineSearch` times. The full step's trial evaluation also assembles the tangent, so an
+// accepted full step costs one assembly per iteration.
 #include "common/fem/LinearSolver.hpp"
 
 #include <Eigen/Dense>
 
 #include <functional>
+#include <vector>
 
 namespace systole::solid {
 
@@ -26,6 +28,7 @@ struct NewtonResult {
   bool converged = false;
   int iterations = 0;
   double residual = 0; ///< final ‖R‖
+  std::vector<double> residuals; ///< ‖R‖ before the first and after each iteration
 };
 
 using ResidualFunction =

@@ -50,8 +50,9 @@ SolidFeCase::SolidFeCase(const SolidFeSettings& settings) : settings_(settings) 
   const int ranks = fem::worldSize();
   if (ranks > 1) {
     // Many ranks: each assembles its part, PETSc sums and solves over all of them.
-    if (settings_.integrator.linearSolver.kind == "cholmod")
-      throw ConfigError("settings.linear-solver.type: cholmod runs on one rank only; with " +
+    const std::string& kind = settings_.integrator.linearSolver.kind;
+    if (kind == "cholmod" || kind == "umfpack")
+      throw ConfigError("settings.linear-solver.type: " + kind + " runs on one rank only; with " +
                         std::to_string(ranks) + " ranks use type: petsc");
     settings_.integrator.linearSolver.kind = "petsc-mpi";
     // Every rank meshes the geometry itself: the meshes must be identical.

@@ -83,9 +83,12 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
   r.integrator.newton.maxIterations = static_cast<int>(newton.integer("max-iterations", 30, Range::atLeast(1)));
   r.integrator.newton.residualTolerance = newton.number("residual-tolerance", 1e-8, Range::positive());
   r.integrator.newton.incrementTolerance = newton.number("increment-tolerance", 1e-8, Range::positive());
+  const std::string loadStiffness =
+      newton.child("load-stiffness").choice({"auto", "full", "symmetric", "off"}, "auto");
   newton.finish();
   const Settings linear = s.child("linear-solver");
-  r.integrator.linearSolver.kind = linear.child("type").choice({"cholmod", "petsc"}, "cholmod");
+  r.integrator.linearSolver.kind = linear.child("type").choice({"cholmod", "umfpack", "petsc"}, "cholmod");
+  r.integrator.loadStiffness = loadStiffnessFromName(loadStiffness, r.integrator.linearSolver.kind);
   r.integrator.linearSolver.petscOptions =
       linear.string("petsc-options", r.integrator.linearSolver.petscOptions);
   linear.finish();

@@ -11,8 +11,9 @@
 //                 {group: tip, type: traction, value: [0, -10]}]
 //     time: {scheme: generalized-alpha, spectral-radius: 0.8}   # static | newmark | generalized-alpha
 //     static: {load-steps: 1}
-//     newton: {max-iterations: 30, residual-tolerance: 1e-8, increment-tolerance: 1e-8}
-//     linear-solver: {type: cholmod, petsc-options: "-ksp_type cg -pc_type hypre"}
+//     newton: {max-iterations: 30, residual-tolerance: 1e-8, increment-tolerance: 1e-8,
+//              load-stiffness: auto}   # follower-pressure tangent: auto | full | symmetric | off
+//     linear-solver: {type: cholmod, petsc-options: "-ksp_type cg -pc_type hypre"}  # | umfpack | petsc
 //     interface: interface      # coupling: the boundary group whose nodes are exchanged
 //     read-data: Pressure       # coupling: Pressure (follower) or Traction, read at those nodes
 //     output: {dir: out/x, fields-every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}

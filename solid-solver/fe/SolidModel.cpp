@@ -224,6 +224,71 @@ void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eige
   }
 }
 
+bool SolidModel::hasFollowerLoad() const {
+  for (const auto& load : loads_)
+    if (load.isPressure && load.follower) return true;
+  return false;
+}
+
+bool SolidModel::addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const {
+  if (!hasFollowerLoad()) return false;
+  if (rank_ != 0) return true; // the ranks' parts are summed: the surface counts once
+  const int dim = dimension();
+  Eigen::MatrixXd x, dN, T, Kf;
+  Eigen::VectorXd N;
+  std::vector<int> dofs;
+  for (const auto& load : loads_) {
+    if (!load.isPressure || !load.follower) continue;
+    for (std::size_t b = 0; b < load.facets.size(); ++b) {
+      const auto& block = load.facets[b];
+      const auto& ref = fem::ReferenceElement::of(block.type);
+      const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), 2 * fem::degreeOf(block.type) + 1);
+      const int n = block.nodesPerCell();
+      dofs.resize(n * dim);
+      for (int c = 0; c < block.size(); ++c) {
+        fem::cellCoordinates(mesh_, block, c, x);
+        const int* nodes = block.cell(c);
+        Eigen::VectorXd nodal(n);
+        for (int a = 0; a < n; ++a) {
+          nodal[a] = load.values[std::lower_bound(load.nodes.begin(), load.nodes.end(), nodes[a]) -
+                                 load.nodes.begin()];
+          for (int k = 0; k < dim; ++k) {
+            x(a, k) += u[nodes[a] * dim + k];
+            dofs[a * dim + k] = nodes[a] * dim + k;
+          }
+        }
+        Kf.setZero(n * dim, n * dim);
+        for (int q = 0; q < rule.size(); ++q) {
+          ref.evaluate(rule.points[q].data(), N, dN);
+          const double scale = loadFactor * load.signs[b][c] * rule.weights[q] * N.dot(nodal);
+          T = x.transpose() * dN; // tangents x,ξ (and x,η)
+          for (int a = 0; a < n; ++a)
+            for (int e = 0; e < n; ++e) {
+              const double w = scale * N[a];
+              auto block3 = Kf.block(a * dim, e * dim, dim, dim);
+              if (dim == 2) {
+                // n da = (y,ξ, -x,ξ): ∂/∂x_e = dN_e,ξ [[0, 1], [-1, 0]].
+                block3(0, 1) += w * dN(e, 0);
+                block3(1, 0) -= w * dN(e, 0);
+              } else {
+                // ∂(t1 × t2)/∂x_e · v = dN_e,ξ (v × t2) + dN_e,η (t1 × v) = (dN_e,η [t1]× - dN_e,ξ [t2]×) v.
+                const Eigen::Vector3d t = dN(e, 1) * T.col(0) - dN(e, 0) * T.col(1);
+                block3(0, 1) -= w * t[2];
+                block3(0, 2) += w * t[1];
+                block3(1, 0) += w * t[2];
+                block3(1, 2) -= w * t[0];
+                block3(2, 0) -= w * t[1];
+                block3(2, 1) += w * t[0];
+              }
+            }
+        }
+        K.add(dofs, Kf);
+      }
+    }
+  }
+  return true;
+}
+
 void SolidModel::massMatrix(fem::SparseMatrix& M) const {
   const int dim = dimension();
   M.setZero();

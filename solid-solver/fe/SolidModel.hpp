@@ -5,7 +5,7 @@
 // consistent tangent (material + geometric part), the consistent mass matrix, and the external
 // loads: gravity (dead), traction per reference area (dead) and pressure on facets, either
 // following the deformed surface (-p n da in the current configuration) or dead (reference
-// normal; used with the small-strain law).
+// normal; used with the small-strain law), and the load stiffness of the follower pressure.
 //
 // Borrowed: nothing. The model owns its mesh and load data.
 #include "common/fem/Mesh.hpp"
@@ -76,6 +76,14 @@ public:
   void internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f, fem::SparseMatrix* K) const;
   /// f_ext(u) × loadFactor (u matters for follower pressure only).
   void externalForce(const Eigen::VectorXd& u, double loadFactor, Eigen::VectorXd& f) const;
+  /// Adds the load stiffness -∂f_ext/∂u × loadFactor of the follower pressures to K (the
+  /// tangent of R = f_int - f_ext): the linearisation of -p n da on the deformed surface,
+  ///   K_ab += ∫ p N_a ∂(n da)/∂x_b,  ∂(n da) = ∂x,ξ × x,η + x,ξ × ∂x,η (3D; 2D: x,ξ rotated).
+  /// Not symmetric element by element; the assembled sum is symmetric when p is uniform and the
+  /// surface's boundary edges are fixed or lie on symmetry planes. K under MPI is this rank's
+  /// part: rank 0 adds the whole surface. False when there is no follower load (K untouched).
+  bool addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const;
+  bool hasFollowerLoad() const;
   /// Consistent mass matrix ∫ ρ0 N_a N_b dV (zeroed first).
   void massMatrix(fem::SparseMatrix& M) const;
 

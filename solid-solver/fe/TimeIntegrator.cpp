@@ -11,6 +11,20 @@ TimeScheme timeSchemeFromName(const std::string& name) {
   throw ConfigError("unknown time scheme '" + name + "'; use static, newmark or generalized-alpha");
 }
 
+LoadStiffness loadStiffnessFromName(const std::string& name, const std::string& linearSolverKind) {
+  if (name == "off") return LoadStiffness::Off;
+  if (name == "symmetric") return LoadStiffness::Symmetric;
+  if (name == "full") return LoadStiffness::Full;
+  if (name == "auto") return linearSolverKind == "umfpack" ? LoadStiffness::Full : LoadStiffness::Symmetric;
+  throw ConfigError("unknown load-stiffness '" + name + "'; use auto, full, symmetric or off");
+}
+
+void TimeIntegrator::addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const {
+  if (settings_.loadStiffness == LoadStiffness::Off) return;
+  if (model_.addLoadStiffness(u, loadFactor, K) && settings_.loadStiffness == LoadStiffness::Symmetric)
+    K.symmetrize();
+}
+
 TimeIntegrator::TimeIntegrator(SolidModel& model, IntegratorSettings settings)
     : model_(model), settings_(std::move(settings)),
       solver_(fem::makeLinearSolver(settings_.linearSolver)), K_(model.pattern()), M_(model.pattern()) {
@@ -37,7 +51,10 @@ NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
     R = fint - fext;
     zeroFixed(fixed, R);
     loadNorm = std::max(loadNorm, fext.norm());
-    if (K) K->constrain(fixed);
+    if (K) {
+      addLoadStiffness(u, loadFactor, *K);
+      K->constrain(fixed);
+    }
   };
   // Prescribed values that changed since the last solve enter through a linear predictor
   // (K Δu = -R - K g on the free dofs, g the jump of the prescribed values), not by moving the
@@ -49,6 +66,7 @@ NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
     Eigen::VectorXd R, Kg, du;
     model_.internalForce(state_.u, fint, &K_);
     model_.externalForce(state_.u, loadFactor, fext);
+    addLoadStiffness(state_.u, loadFactor, K_);
     K_.multiply(g, Kg);
     model_.sumOverRanks(Kg); // K is this rank's part
     R = -(fint - fext) - Kg;
@@ -71,11 +89,29 @@ NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
 
 NewtonResult TimeIntegrator::solveStaticIncrementally(int steps) {
   NewtonResult total;
+  Eigen::VectorXd previous = state_.u;
   for (int s = 1; s <= steps; ++s) {
+    // Equal load increments: from the second on, start Newton from the linear extrapolation of
+    // the last two solutions (saves about one iteration per increment), unless that start
+    // turns an element inside out.
+    if (s > 1) {
+      const Eigen::VectorXd last = state_.u;
+      state_.u = 2 * last - previous;
+      for (int i = 0; i < model_.dofCount(); ++i)
+        if (model_.fixed()[i]) state_.u[i] = last[i];
+      try {
+        Eigen::VectorXd f;
+        model_.internalForce(state_.u, f, nullptr);
+      } catch (const DataError&) {
+        state_.u = last;
+      }
+      previous = last;
+    }
     const NewtonResult r = solveStatic(static_cast<double>(s) / steps);
     total.iterations += r.iterations;
     total.residual = r.residual;
     total.converged = r.converged;
+    total.residuals.insert(total.residuals.end(), r.residuals.begin(), r.residuals.end());
   }
   return total;
 }
@@ -94,7 +130,7 @@ void TimeIntegrator::initialAcceleration() {
   M.constrain(model_.fixed());
   solver_->setOperator(M);
   solver_->solve(r, state_.a);
-  haveAcceleration_ = true;
+  state_.accelerationKnown = true;
 }
 
 NewtonResult TimeIntegrator::step(double dt) {
@@ -102,7 +138,7 @@ NewtonResult TimeIntegrator::step(double dt) {
     state_.time += dt;
     return solveStatic(1.0);
   }
-  if (!haveAcceleration_) initialAcceleration();
+  if (!state_.accelerationKnown) initialAcceleration();
   double am = 0, af = 0, beta = 0.25, gamma = 0.5;
   if (settings_.scheme == TimeScheme::GeneralizedAlpha) {
     const double rho = settings_.spectralRadius;
@@ -131,6 +167,7 @@ NewtonResult TimeIntegrator::step(double dt) {
     zeroFixed(fixed, R);
     loadNorm = std::max(loadNorm, std::max(fext.norm(), fint.norm()));
     if (K) {
+      addLoadStiffness(uMid, 1.0, *K);
       // ∂R/∂u = (1-αm) c0 M + (1-αf) K(uMid): K's pattern is M's.
       auto& k = K->values();
       const auto& m = M_.values();

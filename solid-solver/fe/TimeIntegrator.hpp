@@ -14,17 +14,28 @@ namespace systole::solid {
 
 enum class TimeScheme { Static, Newmark, GeneralizedAlpha };
 
+/// What the Newton tangent holds of the follower-pressure load stiffness: nothing (Newton then
+/// converges linearly under follower pressure), its symmetric part (the tangent stays symmetric,
+/// for CHOLMOD or CG; exact when the assembled load stiffness is symmetric, see
+/// SolidModel::addLoadStiffness), or all of it (needs a solver for non-symmetric matrices:
+/// umfpack, or petsc with LU/GMRES).
+enum class LoadStiffness { Off, Symmetric, Full };
+
 struct IntegratorSettings {
   TimeScheme scheme = TimeScheme::Static;
   double spectralRadius = 1.0; ///< ρ∞ ∈ [0, 1], generalized-α only
   NewtonSettings newton;
   fem::LinearSolverOptions linearSolver;
+  LoadStiffness loadStiffness = LoadStiffness::Symmetric;
 };
 
 /// Everything needed to repeat a time step exactly (implicit coupling).
 struct SolidState {
   Eigen::VectorXd u, v, a;
   double time = 0;
+  /// a is the consistent initial acceleration (or came from a step). Part of the state, so a
+  /// checkpoint taken before the first step makes its repetition compute a0 again.
+  bool accelerationKnown = false;
 };
 
 class TimeIntegrator {
@@ -34,7 +45,8 @@ public:
 
   /// Static equilibrium at load factor `loadFactor` (1 = full load), from the current u.
   NewtonResult solveStatic(double loadFactor);
-  /// Static solve in `steps` equal load increments (for large deformations).
+  /// Static solve in `steps` equal load increments (for large deformations); from the second
+  /// increment on, Newton starts from the linear extrapolation of the last two solutions.
   NewtonResult solveStaticIncrementally(int steps);
   /// One dynamic step of size dt from the current state. Computes a consistent initial
   /// acceleration M a0 = f_ext - f_int on the first call.
@@ -47,14 +59,18 @@ public:
 
 private:
   void initialAcceleration();
+  /// Adds the load stiffness at u as the settings ask (before constraints are applied).
+  void addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const;
   SolidModel& model_;
   IntegratorSettings settings_;
   std::unique_ptr<fem::LinearSolver> solver_;
   fem::SparseMatrix K_, M_;
-  bool haveMass_ = false, haveAcceleration_ = false;
+  bool haveMass_ = false;
   SolidState state_;
 };
 
 TimeScheme timeSchemeFromName(const std::string& name);
+/// "off", "symmetric", "full", or "auto": full for umfpack, symmetric for the other solvers.
+LoadStiffness loadStiffnessFromName(const std::string& name, const std::string& linearSolverKind);
 
 } // namespace systole::solid

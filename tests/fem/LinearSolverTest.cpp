@@ -1,5 +1,6 @@
 // The linear solvers on an assembled Poisson problem with a known solution: CHOLMOD and three
-// PETSc configurations must reproduce x from b = A x.
+// PETSc configurations must reproduce x from b = A x; UMFPACK and PETSc LU/GMRES also with a
+// non-symmetric matrix (the Poisson matrix plus a convection-like skew part); symmetrize().
 #include "common/Error.hpp"
 #include "common/fem/Geometry.hpp"
 #include "common/fem/GmshMesh.hpp"
@@ -71,9 +72,48 @@ TEST_CASE("CHOLMOD and PETSc solve an SPD system to its known solution") {
 }
 
 TEST_CASE("an unknown solver kind and an indefinite matrix are clear errors") {
-  CHECK_THROWS_WITH(makeLinearSolver({"umfpack", "", 1e-8}), Catch::Contains("umfpack"));
+  CHECK_THROWS_WITH(makeLinearSolver({"superlu", "", 1e-8}), Catch::Contains("superlu"));
   SparseMatrix A = poissonMatrix();
   for (double& v : A.values()) v = -v;
   auto solver = makeLinearSolver({"cholmod", "", 1e-8});
   CHECK_THROWS_WITH(solver->setOperator(A), Catch::Contains("not positive definite"));
+}
+
+// -Δ + 1 plus a skew part S (S_ij = -S_ji on the pattern, not symmetric as a whole).
+SparseMatrix nonSymmetricMatrix() {
+  SparseMatrix A = poissonMatrix();
+  const auto& p = A.pattern();
+  for (int r = 0; r < p.rows; ++r)
+    for (int k = p.rowStart[r]; k < p.rowStart[r + 1]; ++k)
+      if (p.columns[k] != r) A.values()[k] += 0.3 * (p.columns[k] > r ? 1 : -1);
+  return A;
+}
+
+TEST_CASE("UMFPACK and PETSc LU/GMRES solve a non-symmetric system to its known solution") {
+  const SparseMatrix A = nonSymmetricMatrix();
+  Eigen::VectorXd exact = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0), b, x;
+  A.multiply(exact, b);
+  for (const auto& [kind, options] : std::vector<std::pair<std::string, std::string>>{
+           {"umfpack", ""},
+           {"petsc", "-ksp_type gmres -ksp_gmres_restart 200 -pc_type ilu -ksp_rtol 1e-12"},
+           {"petsc", "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"}}) {
+    INFO(kind << " " << options);
+    auto solver = makeLinearSolver({kind, options, 1e-12});
+    solver->setOperator(A);
+    solver->solve(b, x);
+    CHECK((x - exact).norm() / exact.norm() < 1e-7);
+    solver->setOperator(A); // the symbolic analysis is reused
+    solver->solve(2 * b, x);
+    CHECK((x - 2 * exact).norm() / exact.norm() < 2e-7);
+  }
+}
+
+TEST_CASE("symmetrize keeps the symmetric part: (A + A^T)/2") {
+  const SparseMatrix poisson = poissonMatrix();
+  SparseMatrix A = nonSymmetricMatrix();
+  A.symmetrize();
+  double largest = 0;
+  for (std::size_t k = 0; k < A.values().size(); ++k)
+    largest = std::max(largest, std::abs(A.values()[k] - poisson.values()[k]));
+  CHECK(largest < 1e-12);
 }

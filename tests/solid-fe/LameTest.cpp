@@ -1,5 +1,5 @@
 // Thick-walled cylinder under internal pressure (Lamé), plane strain, quarter section with
-// symmetry planes. Exact radial displacement for inner radius a, outer b, pressure p:
+// symmetry planes (3D: one layer of hexahedra, ends held axially). Exact radial displacement for inner radius a, outer b, pressure p:
 //   u_r(r) = (1+ν) p a² / (E (b²-a²)) · ((1-2ν) r + b²/r).
 // The L2 norm of the displacement error must fall at the element's order h^(k+1): measured on
 // three meshes (h, h/2, h/4) and asserted from the two finest. Tolerances: k+1 - 0.25, the
@@ -8,9 +8,9 @@
 #include "common/fem/GmshMesh.hpp"
 #include "common/fem/Quadrature.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
+#include "TestMeshes.hpp"
 
 #include <catch2/catch.hpp>
-#include <gmsh.h>
 
 #include <cmath>
 #include <iostream>
@@ -26,52 +26,21 @@ double exactRadial(double r) {
   return (1 + nu) * p * a * a / (E * (b * b - a * a)) * ((1 - 2 * nu) * r + b * b / r);
 }
 
-fem::Mesh quarterAnnulus(double h, int order, bool quads) {
-  fem::ensureGmsh();
-  gmsh::clear();
-  gmsh::model::add("lame");
-  const int outer = gmsh::model::occ::addDisk(0, 0, 0, b, b);
-  const int inner = gmsh::model::occ::addDisk(0, 0, 0, a, a);
-  const int box = gmsh::model::occ::addRectangle(0, 0, 0, b, b);
-  gmsh::vectorpair ring, quarter;
-  std::vector<gmsh::vectorpair> ringMap, quarterMap;
-  gmsh::model::occ::cut({{2, outer}}, {{2, inner}}, ring, ringMap);
-  gmsh::model::occ::intersect(ring, {{2, box}}, quarter, quarterMap);
-  gmsh::model::occ::synchronize();
-  gmsh::model::addPhysicalGroup(2, {quarter[0].second}, 1);
-  gmsh::model::setPhysicalName(2, 1, "wall");
-  gmsh::vectorpair boundary;
-  gmsh::model::getBoundary(quarter, boundary, false, false, false);
-  std::vector<int> innerCurves, xSym, ySym;
-  for (auto [d, tag] : boundary) {
-    double x, y, z;
-    gmsh::model::occ::getCenterOfMass(d, tag, x, y, z);
-    const double r = std::hypot(x, y);
-    if (std::abs(x) < 1e-9) xSym.push_back(tag);
-    else if (std::abs(y) < 1e-9) ySym.push_back(tag);
-    else if (r < 0.5 * (a + b)) innerCurves.push_back(tag);
-  }
-  gmsh::model::addPhysicalGroup(1, innerCurves, 2);
-  gmsh::model::setPhysicalName(1, 2, "inner");
-  gmsh::model::addPhysicalGroup(1, xSym, 3);
-  gmsh::model::setPhysicalName(1, 3, "symmetry-x");
-  gmsh::model::addPhysicalGroup(1, ySym, 4);
-  gmsh::model::setPhysicalName(1, 4, "symmetry-y");
-  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::option::setNumber("Mesh.MeshSizeMin", 0);
-  gmsh::option::setNumber("Mesh.RecombineAll", quads ? 1 : 0);
-  gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 0);
-  gmsh::model::mesh::generate(2);
-  gmsh::model::mesh::setOrder(order);
-  fem::Mesh mesh = fem::meshFromGmshModel("quarter annulus h=" + std::to_string(h));
-  gmsh::clear();
-  return mesh;
+// dim 2: the quarter annulus (triangles or quads); dim 3: one layer of hexahedra of the quarter
+// tube, ends held axially (plane strain, so the 2D solution holds in 3D).
+fem::Mesh lameMesh(int dim, double h, int order, bool quads, bool serendipity) {
+  if (dim == 2) return test::quarterAnnulus(a, b, h, order, quads);
+  return test::quarterTube(a, b, 0.01, h, order, serendipity);
 }
 
-double displacementErrorL2(double h, int order, bool quads) {
-  SolidModel model(quarterAnnulus(h, order, quads), {MaterialLaw::LinearElastic, E, nu, 7800});
+double displacementErrorL2(int dim, double h, int order, bool quads, bool serendipity = false) {
+  SolidModel model(lameMesh(dim, h, order, quads, serendipity), {MaterialLaw::LinearElastic, E, nu, 7800});
   model.symmetryGroup("symmetry-x");
   model.symmetryGroup("symmetry-y");
+  if (dim == 3) {
+    model.symmetryGroup("end0");
+    model.symmetryGroup("end1");
+  }
   model.addSurfaceLoad("inner", true, false, {p});
   TimeIntegrator integrator(model, {});
   integrator.solveStatic(1.0);
@@ -87,11 +56,14 @@ double displacementErrorL2(double h, int order, bool quads) {
       fem::cellCoordinates(mesh, block, c, X);
       for (int q = 0; q < rule.size(); ++q) {
         const double dV = rule.weights[q] * fem::physicalGradients(ref, X, rule.points[q], N, G);
-        Eigen::Vector2d x = X.transpose() * N, uh(0, 0);
+        const Eigen::VectorXd x = X.transpose() * N;
+        Eigen::VectorXd uh = Eigen::VectorXd::Zero(dim);
         for (int n = 0; n < block.nodesPerCell(); ++n)
-          uh += N[n] * Eigen::Vector2d(u[2 * block.cell(c)[n]], u[2 * block.cell(c)[n] + 1]);
-        const double r = x.norm();
-        const Eigen::Vector2d exact = exactRadial(r) * x / r;
+          for (int k = 0; k < dim; ++k) uh[k] += N[n] * u[dim * block.cell(c)[n] + k];
+        const double r = std::hypot(x[0], x[1]);
+        Eigen::VectorXd exact = Eigen::VectorXd::Zero(dim);
+        exact[0] = exactRadial(r) * x[0] / r;
+        exact[1] = exactRadial(r) * x[1] / r;
         sum += (uh - exact).squaredNorm() * dV;
       }
     }
@@ -99,12 +71,13 @@ double displacementErrorL2(double h, int order, bool quads) {
   return std::sqrt(sum);
 }
 
-void checkOrder(int order, bool quads) {
+void checkOrder(int order, bool quads, int dim = 2, bool serendipity = false) {
   const double h0 = 0.02;
   std::vector<double> errors;
-  for (double h : {h0, h0 / 2, h0 / 4}) errors.push_back(displacementErrorL2(h, order, quads));
+  for (double h : {h0, h0 / 2, h0 / 4}) errors.push_back(displacementErrorL2(dim, h, order, quads, serendipity));
   const double rate1 = std::log2(errors[0] / errors[1]), rate2 = std::log2(errors[1] / errors[2]);
-  std::cout << "Lame " << (quads ? "quad" : "tri") << " order " << order << ": L2 errors "
+  const char* kind = dim == 3 ? (order == 1 ? "hex8" : serendipity ? "hex20" : "hex27") : quads ? "quad" : "tri";
+  std::cout << "Lame " << kind << " order " << order << ": L2 errors "
             << errors[0] << " " << errors[1] << " " << errors[2] << ", rates " << rate1 << " "
             << rate2 << "\n";
   CHECK(rate2 > order + 1 - 0.25);
@@ -116,3 +89,6 @@ TEST_CASE("Lame cylinder: Tri3 displacement error falls as h^2") { checkOrder(1,
 TEST_CASE("Lame cylinder: Tri6 displacement error falls as h^3") { checkOrder(2, false); }
 TEST_CASE("Lame cylinder: Quad4 displacement error falls as h^2") { checkOrder(1, true); }
 TEST_CASE("Lame cylinder: Quad9 displacement error falls as h^3") { checkOrder(2, true); }
+TEST_CASE("Lame cylinder: Hex8 displacement error falls as h^2") { checkOrder(1, true, 3); }
+TEST_CASE("Lame cylinder: Hex27 displacement error falls as h^3") { checkOrder(2, true, 3); }
+TEST_CASE("Lame cylinder: Hex20 displacement error falls as h^3") { checkOrder(2, true, 3, true); }

@@ -101,4 +101,92 @@ fem::Mesh unitBox(fem::CellType type, double h) {
   return mesh;
 }
 
+namespace {
+
+// The quarter annulus as an OCC surface in the current gmsh model; returns its tag.
+int addQuarterAnnulus(double a, double b) {
+  const int outer = gmsh::model::occ::addDisk(0, 0, 0, b, b);
+  const int inner = gmsh::model::occ::addDisk(0, 0, 0, a, a);
+  const int box = gmsh::model::occ::addRectangle(0, 0, 0, b, b);
+  gmsh::vectorpair ring, quarter;
+  std::vector<gmsh::vectorpair> ringMap, quarterMap;
+  gmsh::model::occ::cut({{2, outer}}, {{2, inner}}, ring, ringMap);
+  gmsh::model::occ::intersect(ring, {{2, box}}, quarter, quarterMap);
+  return quarter[0].second;
+}
+
+// Names the boundary entities of (dim, body) by where their centre lies.
+void nameTubeBoundary(int dim, int body, double a, double b, double length) {
+  gmsh::model::addPhysicalGroup(dim, {body}, 1);
+  gmsh::model::setPhysicalName(dim, 1, "wall");
+  gmsh::vectorpair boundary;
+  gmsh::model::getBoundary({{dim, body}}, boundary, false, false, false);
+  std::vector<int> inner, xSym, ySym, end0, end1;
+  for (auto [d, tag] : boundary) {
+    double x, y, z;
+    gmsh::model::occ::getCenterOfMass(d, tag, x, y, z);
+    if (std::abs(x) < 1e-9) xSym.push_back(tag);
+    else if (std::abs(y) < 1e-9) ySym.push_back(tag);
+    else if (dim == 3 && std::abs(z) < 1e-9) end0.push_back(tag);
+    else if (dim == 3 && std::abs(z - length) < 1e-9) end1.push_back(tag);
+    else if (std::hypot(x, y) < 0.5 * (a + b)) inner.push_back(tag);
+  }
+  auto group = [&](const std::vector<int>& tags, int tag, const char* name) {
+    gmsh::model::addPhysicalGroup(dim - 1, tags, tag);
+    gmsh::model::setPhysicalName(dim - 1, tag, name);
+  };
+  group(inner, 2, "inner");
+  group(xSym, 3, "symmetry-x");
+  group(ySym, 4, "symmetry-y");
+  if (dim == 3) {
+    group(end0, 5, "end0");
+    group(end1, 6, "end1");
+  }
+}
+
+} // namespace
+
+fem::Mesh quarterAnnulus(double a, double b, double h, int order, bool quads) {
+  fem::ensureGmsh();
+  gmsh::clear();
+  gmsh::model::add("lame");
+  const int quarter = addQuarterAnnulus(a, b);
+  gmsh::model::occ::synchronize();
+  nameTubeBoundary(2, quarter, a, b, 0);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0);
+  gmsh::option::setNumber("Mesh.RecombineAll", quads ? 1 : 0);
+  gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 0);
+  gmsh::option::setNumber("Mesh.ElementOrder", 1);
+  gmsh::model::mesh::generate(2);
+  gmsh::model::mesh::setOrder(order);
+  fem::Mesh mesh = fem::meshFromGmshModel("quarter annulus h=" + std::to_string(h));
+  gmsh::clear();
+  return mesh;
+}
+
+fem::Mesh quarterTube(double a, double b, double length, double h, int order, bool serendipity) {
+  fem::ensureGmsh();
+  gmsh::clear();
+  gmsh::model::add("tube");
+  const int quarter = addQuarterAnnulus(a, b);
+  gmsh::vectorpair extruded;
+  gmsh::model::occ::extrude({{2, quarter}}, 0, 0, length, extruded, {1}, {}, true);
+  gmsh::model::occ::synchronize();
+  int body = -1;
+  for (auto [d, tag] : extruded)
+    if (d == 3) body = tag;
+  nameTubeBoundary(3, body, a, b, length);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0);
+  gmsh::option::setNumber("Mesh.RecombineAll", 1);
+  gmsh::option::setNumber("Mesh.SecondOrderIncomplete", serendipity ? 1 : 0);
+  gmsh::option::setNumber("Mesh.ElementOrder", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::model::mesh::setOrder(order);
+  fem::Mesh mesh = fem::meshFromGmshModel("quarter tube h=" + std::to_string(h));
+  gmsh::clear();
+  return mesh;
+}
+
 } // namespace systole::solid::test

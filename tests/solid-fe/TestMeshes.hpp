@@ -11,4 +11,13 @@ namespace systole::solid::test {
 /// "left" (x = 0), "right" (x = 1), "bottom" (y = 0).
 fem::Mesh unitBox(fem::CellType type, double h);
 
+/// The quarter annulus a ≤ r ≤ b, x, y ≥ 0 (2D), mesh size h, elements of `order` (triangles, or
+/// quads by recombination). Groups: "wall", "inner" (r = a), "symmetry-x" (x = 0), "symmetry-y".
+fem::Mesh quarterAnnulus(double a, double b, double h, int order, bool quads);
+
+/// That quarter annulus extruded to a tube piece 0 ≤ z ≤ length in one layer of hexahedra:
+/// Hex8 (order 1), Hex27 (order 2) or Hex20 (order 2, serendipity). Groups: "wall", "inner",
+/// "symmetry-x", "symmetry-y", "end0" (z = 0), "end1" (z = length).
+fem::Mesh quarterTube(double a, double b, double length, double h, int order, bool serendipity);
+
 } // namespace systole::solid::test
