@@ -136,7 +136,7 @@ int CouplingRun::conclude(Supervisor& supervisor) {
     }
   }
   std::string verdict = stopSignal_ ? "interrupted by " + signalName(*stopSignal_)
-                        : failure_  ? "FAILED (" + *failure_ + ")"
+                        : failure_  ? "FAILED (" + (couplerReport_ ? "coupler: " + *couplerReport_ : *failure_) + ")"
                         : allOk     ? "finished"
                                     : "FAILED";
   std::error_code ec;
@@ -163,6 +163,11 @@ void CouplingRun::step(Supervisor& supervisor, SignalPipe& signals) {
 void CouplingRun::onLine(Supervisor& supervisor, const ChildEvent& event) {
   if (event.kind != ChildEvent::Kind::Line) return;
   if (coupler_ && event.child == *coupler_ && event.stream == Stream::Stdout) return onCouplerStdout(event.line);
+  if (coupler_ && event.child == *coupler_ && !couplerReport_ && isErrorLine(event.line) &&
+      event.line.find("participant '") != std::string::npos) {
+    const std::size_t at = event.line.find("error: ");
+    couplerReport_ = at == std::string::npos ? event.line : event.line.substr(at + 7);
+  }
   if (options_.quiet && !isErrorLine(event.line)) return;
   std::ostream& stream = event.stream == Stream::Stdout ? *options_.out : *options_.err;
   display_.print(stream, prefixed(supervisor.name(event.child), event.line));

@@ -63,6 +63,9 @@ private:
   std::vector<std::size_t> participantChildren_;
   std::optional<std::string> address_;
   std::optional<std::string> failure_;      ///< first failure, e.g. "Fluid exited with code 1"
+  /// The coupler's first error line naming a participant ("participant 'Fluid' lost: ..."): the
+  /// verdict names it, since whichever process exits first after a cut link is often another.
+  std::optional<std::string> couplerReport_;
   std::optional<int> stopSignal_;           ///< SIGINT/SIGTERM received before any failure
   std::optional<Clock::time_point> killAt_; ///< stopping: when SIGTERM turns into SIGKILL
   /// A participant failed mid-run: until then the coupler may still stop everyone itself and say

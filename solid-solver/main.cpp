@@ -14,16 +14,18 @@
 //    are the nodes of the `interface` group; it reads Pressure or Traction there and writes
 //    Displacement. Implicit coupling checkpoints the full state (u, v, a, t).
 // --standalone runs solid-fe with the loads of its settings (participant defaults to "Solid").
-// Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error.
+// Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error
+// (systole::guardedMain).
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/GuardedMain.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 #include "common/fem/PetscSession.hpp"
 #include "solid-solver/fe/SolidFeCase.hpp"
 #include "solid-solver/model/TubeWall1d.hpp"
 #include "systole/Participant.hpp"
 
-#include <sstream>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -59,18 +61,30 @@ CommandLine parse(int argc, char** argv) {
 }
 
 void runTubeWall(const CommandLine& args, const std::string& meshName,
+// This process's place among the participant's ranks, as mpirun sets it; 0 of 1 when alone.
+int envInt(const char* key, int fallback) {
+  const char* value = std::getenv(key);
+  return value && *value ? std::atoi(value) : fallback;
+}
+
                  const systole::solid::TubeWall1dSettings& settings) {
   const systole::solid::TubeWall1d wall(settings);
-  const int n = wall.vertexCount();
+  // On N ranks (participants.NAME.ranks) the wall is really split: the tube law is pointwise, so
+  // each rank owns a contiguous share of the (outlet-first) vertex list and solves only that,
+  // with no MPI between the ranks. The coupler joins the shares in rank order: the 1-rank mesh.
+  const int rank = envInt("OMPI_COMM_WORLD_RANK", 0), size = envInt("OMPI_COMM_WORLD_SIZE", 1);
+  const int total = wall.vertexCount();
+  const int first = static_cast<int>(static_cast<long>(rank) * total / size);
+  const int n = static_cast<int>(static_cast<long>(rank + 1) * total / size) - first;
   const std::vector<double> x = wall.vertexPositions();
 
   std::vector<double> coordinates;
   coordinates.reserve(3 * n);
-  for (int j = 0; j < n; ++j) {
-    coordinates.insert(coordinates.end(), {x[n - 1 - j], wall.law().radius(), 0.0});
+  for (int j = first; j < first + n; ++j) {
+    coordinates.insert(coordinates.end(), {x[total - 1 - j], wall.law().radius(), 0.0});
   }
 
-  systole::Participant participant(args.participant, args.scene);
+  systole::Participant participant(args.participant, args.scene, rank, size);
   std::vector<systole::VertexID> ids(n);
   participant.setMeshVertices(meshName, coordinates, ids);
 
@@ -93,7 +107,7 @@ void runTubeWall(const CommandLine& args, const std::string& meshName,
     const bool repeat = participant.requiresReadingCheckpoint();
     ++steps;
     systole::log::debug("step ", steps, " dt ", dt, repeat ? " (window repeated)" : "",
-                        " area at inlet ", area[n - 1], " at outlet ", area[0]);
+                        " area at rank's first vertex ", area[0], " at its last ", area[n - 1]);
   }
   participant.finalize();
 }
@@ -159,16 +173,10 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   participant.finalize();
 }
 
-// A ConfigError may carry several problems, one per line: log each as its own line.
-void logLines(const std::string& text) {
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) systole::log::error(line);
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return systole::guardedMain([&] {
     const CommandLine args = parse(argc, argv);
     systole::log::setTag(args.participant + ":0");
     const auto scene = systole::yaml::Settings::loadFile(args.scene);
@@ -191,14 +199,5 @@ int main(int argc, char** argv) {
     if (args.check) return 0;
     runTubeWall(args, entry.mesh, settings);
     return 0;
-  } catch (const systole::ConfigError& e) {
-    logLines(e.what());
-    return 2;
-  } catch (const systole::Error& e) {
-    logLines(e.what());
-    return 1;
-  } catch (const std::exception& e) { // a bug, not a user error: still leave with a message
-    systole::log::error("internal error: ", e.what());
-    return 1;
-  }
+  });
 }

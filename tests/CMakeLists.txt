@@ -41,8 +41,11 @@ systole_test(stability LIBS systole_coupler_core systole_fluid_models systole_la
 # Transport (issue 8): the transport-independent integration cases ([transport]) once more over MPI
 # ports. Open MPI refuses to run as root without the two ALLOW variables (harmless otherwise).
 if(TARGET test_integration)
+  # One mpi-port case at a time (RESOURCE_LOCK): with Open MPI 4.1.4, two runs whose couplers
+  # and participants start at the same moment on one machine hang in MPI_Comm_connect or
+  # MPI_Finalize (measured: 7 of 12 simultaneous runs failed, 0 of 8 runs alone under the same load).
   catch_discover_tests(test_integration TEST_SPEC "[transport]" TEST_PREFIX "integration/mpi-port/"
-    PROPERTIES LABELS integration TIMEOUT 120
+    PROPERTIES LABELS integration TIMEOUT 120 RESOURCE_LOCK mpi-port
     ENVIRONMENT "SYSTOLE_TEST_TRANSPORT=mpi-port;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   # Across hosts (issue 8): network namespaces as hosts. Hidden ([.hosts]) from the run above;
   # here on their own, reporting SKIP (exit 77) where the machine lets no test make namespaces.
@@ -71,13 +74,13 @@ if(TARGET systole_solid_fe)
   systole_test(solid-fe LIBS systole_solid_fe)
   if(TARGET test_solid_fe AND TARGET systole-solid)
     add_dependencies(test_solid_fe systole-solid) # StandaloneTest runs the executable
-  endif()
-  # Fine-mesh and long-time solid cases (minutes): not run in CI.
-  systole_test(solid-fe-long LIBS systole_solid_fe LABELS long)
     # CoupledTest: `systole run` with the coupler and a participant writing a prescribed pressure.
     add_executable(systole-test-pressure-writer solid-fe/participants/pressure_writer.cpp)
     target_link_libraries(systole-test-pressure-writer PRIVATE systole_adapter systole_common)
     add_dependencies(test_solid_fe systole systole-coupler systole-test-pressure-writer)
+  endif()
+  # Fine-mesh and long-time solid cases (minutes): not run in CI.
+  systole_test(solid-fe-long LIBS systole_solid_fe LABELS long)
 endif()
 if(TARGET systole_fluid_ns)
   systole_test(fluid-ns LIBS systole_fluid_ns)

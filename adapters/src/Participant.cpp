@@ -158,11 +158,15 @@ public:
     options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
     options.heartbeat = scene_.coupler.heartbeat;
     options.peerTimeout = scene_.coupler.peerTimeout;
+    options.firstFrameTimeout = scene_.coupler.connectTimeout;
+    transport::ConnectLock connectLock; // held until the coupler's Welcome (see ConnectLock)
     if (where.address.rfind("mpi-port:", 0) == 0) {
-      transport::useOmpiServer(transport::ompiServerUriPath(adapter::runDirectory(scene_)));
+      const std::string run = adapter::runDirectory(scene_);
+      transport::useOmpiServer(transport::ompiServerUriPath(run));
       transport::MpiEngine::instance(); // initialises MPI before connectGroup() asks it
       channel_ = transport::connectMpiPort(where.address, inbox_, options,
-                                           scene_.coupler.connectTimeout, connectGroup());
+                                           scene_.coupler.connectTimeout, connectGroup(),
+                                           run + "/.systole/mpi-connect.lock", &connectLock);
     } else {
       io_.emplace();
       channel_ = transport::connectTcp(io_->context(), where.address, inbox_, options,
@@ -170,6 +174,7 @@ public:
     }
     channel_->send(protocol::encode(protocol::Hello{name_, rank_, size_, where.token, scene_.name}));
     const protocol::Welcome welcome = protocol::decodeWelcome(awaitFrame());
+    connectLock.release(); // the coupler's accept for this job has returned: the next may connect
     implicit_ = welcome.implicit;
     for (const auto& [n, m] : meshes_)
       channel_->send(protocol::encode(protocol::MeshMessage{n, m.coordinates, m.triangles, m.quads}));
@@ -180,6 +185,7 @@ public:
     state_ = State::Running;
     log::debug("initialized; waiting for the first window");
     receiveStep();
+    channel_->markEstablished();
   }
 
   /// The ranks that connect together over an MPI port: the whole job of a parallel participant.
@@ -200,12 +206,12 @@ public:
   }
 
   void receiveStep() {
-    const protocol::Step step = protocol::decodeStep(awaitFrame());
-    for (const auto& b : step.data) {
+    protocol::Step step = protocol::decodeStep(awaitFrame());
+    for (auto& b : step.data) {
       auto it = reads_.find({b.mesh, b.data});
       if (it == reads_.end() || b.values.size() != it->second.values.size())
         fail("the coupler sent unexpected data '" + b.data + "' on mesh '" + b.mesh + "'");
-      it->second.values = b.values;
+      it->second.values = std::move(b.values);
     }
     window_ = step.window;
     windowSize_ = step.windowSize;
@@ -228,10 +234,15 @@ public:
       windowComplete_ = false; // subcycling: nothing to exchange yet
       return;
     }
+    // The write buffers lend their values to the message for encoding (no copy) and get them back.
     protocol::Advance msg;
     msg.window = window_;
-    for (const auto& [key, b] : writes_) msg.data.push_back(block(key.first, key.second));
-    channel_->send(protocol::encode(msg));
+    for (auto& [key, b] : writes_)
+      msg.data.push_back(protocol::DataBlock{key.first, key.second, b.dimension, std::move(b.values)});
+    protocol::Frame frame = protocol::encode(msg);
+    std::size_t k = 0;
+    for (auto& [key, b] : writes_) b.values = std::move(msg.data[k++].values);
+    channel_->send(std::move(frame));
     receiveStep();
   }
 

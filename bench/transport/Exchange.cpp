@@ -10,6 +10,9 @@
 #include <boost/asio/write.hpp>
 
 #include <algorithm>
+#include <barrier>
+#include <cstring>
+#include <map>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -122,6 +125,112 @@ Timing timeTcp(std::size_t vertices, int repeat) {
     listener.stop();
   }
   return t;
+}
+
+double timeTwoRanks(std::size_t vertices, int repeat, bool gather) {
+  const std::size_t half[2] = {vertices / 2, vertices - vertices / 2};
+  transport::ChannelOptions options;
+  transport::IoThread couplerIo, io0, io1;
+  transport::Inbox couplerInbox, inbox0, inbox1;
+  transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
+  auto c0 = transport::connectTcp(io0.context(), listener.address(), inbox0, options, 10);
+  std::shared_ptr<transport::TcpChannel> c1;
+  if (!gather) c1 = transport::connectTcp(io1.context(), listener.address(), inbox1, options, 10);
+  std::vector<std::shared_ptr<transport::Channel>> accepted;
+  for (int k = 0; k < (gather ? 1 : 2); ++k) {
+    auto e = couplerInbox.pop(Clock::now() + std::chrono::seconds(10));
+    if (!e || !e->channel) throw std::runtime_error("bench: no TCP connection");
+    accepted.push_back(e->channel);
+  }
+  // Rank 1's plain socket to rank 0 (the gather / scatter), standing in for MPI between ranks.
+  asio::io_context rawIo;
+  tcp::acceptor acceptor(rawIo, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  tcp::socket raw1(rawIo), raw0(rawIo);
+  if (gather) {
+    raw1.connect(acceptor.local_endpoint());
+    raw0 = acceptor.accept();
+    raw0.set_option(tcp::no_delay(true));
+    raw1.set_option(tcp::no_delay(true));
+  }
+  std::thread coupler;
+  if (gather) {
+    coupler = std::thread([&] { echo(couplerInbox, *accepted[0]); });
+  } else {
+    // Join the two halves in rank order, answer each rank with its half (as ParticipantHub).
+    coupler = std::thread([&] {
+      std::map<transport::ChannelId, int> rankOf{{accepted[0]->id(), 0}, {accepted[1]->id(), 1}};
+      // Which accepted channel is rank 0 is decided by connection order: c0 connected first.
+      int finished = 0;
+      while (finished < 2) {
+        protocol::Advance parts[2];
+        int got = 0;
+        while (got < 2) {
+          transport::Event e = next(couplerInbox);
+          if (e.frame.type == protocol::MessageType::Finalize) {
+            if (++finished == 2) return;
+            continue;
+          }
+          parts[rankOf.at(e.id)] = protocol::decodeAdvance(e.frame);
+          ++got;
+        }
+        protocol::DataBlock whole = std::move(parts[0].data[0]);
+        whole.values.insert(whole.values.end(), parts[1].data[0].values.begin(), parts[1].data[0].values.end());
+        for (int r = 0; r < 2; ++r) {
+          protocol::Step step;
+          step.window = parts[0].window;
+          const std::size_t first = r == 0 ? 0 : 3 * half[0];
+          step.data.push_back(protocol::DataBlock{whole.mesh, whole.data, 3, {}});
+          step.data[0].values.assign(whole.values.begin() + static_cast<std::ptrdiff_t>(first),
+                                     whole.values.begin() + static_cast<std::ptrdiff_t>(first + 3 * half[r]));
+          accepted[r]->send(protocol::encode(step));
+        }
+      }
+    });
+  }
+  std::barrier sync(3);
+  auto rank = [&](int r) {
+    protocol::DataBlock mine = block(half[r]);
+    std::vector<double> other(3 * half[1]);
+    for (int k = 0; k < repeat + 1; ++k) {
+      sync.arrive_and_wait(); // start
+      if (gather && r == 1) {
+        asio::write(raw1, asio::buffer(mine.values));
+        asio::read(raw1, asio::buffer(mine.values));
+      } else {
+        protocol::Advance advance;
+        advance.window = k;
+        advance.data.push_back(mine);
+        if (gather) { // rank 0: its half and rank 1's, one message
+          asio::read(raw0, asio::buffer(other));
+          advance.data[0].values.insert(advance.data[0].values.end(), other.begin(), other.end());
+        }
+        (r == 0 ? *c0 : *c1).send(protocol::encode(advance));
+        protocol::Step step = protocol::decodeStep(next(r == 0 ? inbox0 : inbox1).frame);
+        if (gather) {
+          std::memcpy(other.data(), step.data[0].values.data() + 3 * half[0], other.size() * sizeof(double));
+          asio::write(raw0, asio::buffer(other));
+        }
+      }
+      sync.arrive_and_wait(); // done
+    }
+    if (r == 0 || !gather) (r == 0 ? *c0 : *c1).send(protocol::encodeEmpty(protocol::MessageType::Finalize));
+  };
+  std::thread r0(rank, 0), r1(rank, 1);
+  std::vector<double> times;
+  for (int k = 0; k < repeat + 1; ++k) {
+    sync.arrive_and_wait();
+    const auto start = Clock::now();
+    sync.arrive_and_wait();
+    if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  r0.join();
+  r1.join();
+  coupler.join();
+  c0->close();
+  if (c1) c1->close();
+  for (auto& a : accepted) a->close();
+  listener.stop();
+  return median(times);
 }
 
 Timing timeMpi(std::size_t vertices, int repeat) {

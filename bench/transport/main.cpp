@@ -4,6 +4,9 @@
 //   tcp, mpi-port   one exchange (Advance of n x 3 doubles out, Step of the same back, protocol
 //                   encode/decode and the channel's I/O thread included) against the raw ping-pong
 //                   of the same bytes in the same run (plain socket / plain MPI_Send). Median.
+//   2ranks-gather-tcp, 2ranks-each-tcp   a participant on 2 ranks (halves of n) over TCP: rank 0
+//                   gathers and talks alone, or each rank talks (what ParticipantHub does);
+//                   raw_s = the 1-rank tcp exchange of the same n, coupler_s = the 2-rank one.
 //   dummies-tcp, dummies-mpi-port   `systole run` of the solver dummies, 1000 windows x 2
 //                   iterations: coupler_s = coupler wall time per iteration (sum of the windows'
 //                   wall_s over all iterations), raw_s = the reference library's 0.21 ms per
@@ -134,6 +137,16 @@ int main(int argc, char** argv) {
     while (in >> r.vertices >> r.raw >> r.coupler) rows.push_back(r);
   } else {
     std::fprintf(stderr, "the MPI part failed: %s\n", mpirun.c_str());
+  }
+  // Parallel participant (2 ranks) over TCP: "rank 0 gathers" against "each rank talks", the
+  // same exchange; raw_s = the 1-rank coupler exchange of the same size measured above.
+  for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
+    if (n > max) continue;
+    double oneRank = 0.0;
+    for (const auto& r : rows)
+      if (r.transport == "tcp" && r.vertices == n) oneRank = r.coupler;
+    rows.push_back({"2ranks-gather-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), true)});
+    rows.push_back({"2ranks-each-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), false)});
   }
   const double reference = 0.21e-3; // reference library, solver dummies, per iteration
   for (const std::string listen : {"tcp", "mpi-port"})

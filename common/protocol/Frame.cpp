@@ -31,18 +31,26 @@ void put16(std::uint8_t* out, std::uint16_t v) {
 }
 } // namespace
 
+std::array<std::uint8_t, kHeaderSize> encodeHeader(MessageType type, std::size_t length,
+                                                   std::uint32_t sequence, std::size_t maxPayload) {
+  if (length > maxPayload)
+    throw ProtocolError(toString(type) + " message of " +
+                        std::to_string(length) + " bytes exceeds the frame limit of " +
+                        std::to_string(maxPayload) + " bytes; raise coupler.max-frame-mib");
+  std::array<std::uint8_t, kHeaderSize> h{};
+  put32(h.data(), kMagic);
+  put16(h.data() + 4, kProtocolVersion);
+  put16(h.data() + 6, static_cast<std::uint16_t>(type));
+  put32(h.data() + 8, static_cast<std::uint32_t>(length));
+  put32(h.data() + 12, sequence);
+  return h;
+}
+
 std::vector<std::uint8_t> encodeFrame(const Frame& frame, std::uint32_t sequence,
                                       std::size_t maxPayload) {
-  if (frame.payload.size() > maxPayload)
-    throw ProtocolError(toString(frame.type) + " message of " +
-                        std::to_string(frame.payload.size()) + " bytes exceeds the frame limit of " +
-                        std::to_string(maxPayload) + " bytes; raise coupler.max-frame-mib");
+  const auto header = encodeHeader(frame.type, frame.payload.size(), sequence, maxPayload);
   std::vector<std::uint8_t> bytes(kHeaderSize + frame.payload.size());
-  put32(bytes.data(), kMagic);
-  put16(bytes.data() + 4, kProtocolVersion);
-  put16(bytes.data() + 6, static_cast<std::uint16_t>(frame.type));
-  put32(bytes.data() + 8, static_cast<std::uint32_t>(frame.payload.size()));
-  put32(bytes.data() + 12, sequence);
+  std::memcpy(bytes.data(), header.data(), kHeaderSize);
   if (!frame.payload.empty())
     std::memcpy(bytes.data() + kHeaderSize, frame.payload.data(), frame.payload.size());
   return bytes;

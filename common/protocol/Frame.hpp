@@ -60,6 +60,12 @@ struct Frame {
 std::vector<std::uint8_t> encodeFrame(const Frame& frame, std::uint32_t sequence,
                                       std::size_t maxPayload = kDefaultMaxPayload);
 
+/// The header alone, for transports that send header and payload from separate buffers (no copy
+/// of the payload). Same checks as encodeFrame.
+std::array<std::uint8_t, kHeaderSize> encodeHeader(MessageType type, std::size_t length,
+                                                   std::uint32_t sequence,
+                                                   std::size_t maxPayload = kDefaultMaxPayload);
+
 /// Rewrites the sequence field of an encoded frame (encoded early, numbered when it is sent).
 void setSequence(std::vector<std::uint8_t>& encoded, std::uint32_t sequence);
 

@@ -4,7 +4,12 @@
 #include "TcpChannel.hpp"
 #include "../Error.hpp"
 
+#include <cerrno>
 #include <climits>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 #include <future>
 
 namespace systole::transport {
@@ -16,15 +21,17 @@ double secondsSince(Inbox::Clock::time_point t) {
 } // namespace
 
 MpiPortChannel::MpiPortChannel(ChannelId id, MPI_Comm intercomm, int peer, Inbox& inbox,
-                               ChannelOptions options)
+                               ChannelOptions options, bool initiator)
     : Channel(id), comm_(intercomm), peerRank_(peer), inbox_(inbox), options_(options),
-      decoder_(options.maxPayload) {
+      decoder_(options.maxPayload), initiator_(initiator) {
   MPI_Comm_set_errhandler(comm_, MPI_ERRORS_RETURN);
   setPeer("mpi-port peer");
   lastReceive_ = lastSend_ = Inbox::Clock::now();
 }
 
-void MpiPortChannel::send(const protocol::Frame& frame) {
+void MpiPortChannel::send(const protocol::Frame& frame) { send(protocol::Frame(frame)); }
+
+void MpiPortChannel::send(protocol::Frame&& frame) {
   if (frame.payload.size() > options_.maxPayload || frame.payload.size() > INT_MAX - protocol::kHeaderSize)
     throw protocol::ProtocolError(protocol::toString(frame.type) + " message to " + peer() + " has " +
                                   std::to_string(frame.payload.size()) +
@@ -32,8 +39,34 @@ void MpiPortChannel::send(const protocol::Frame& frame) {
                                   std::to_string(std::min<std::size_t>(options_.maxPayload, INT_MAX)) +
                                   "; raise coupler.max-frame-mib (at most 2047 over mpi-port)");
   std::lock_guard lock(mutex_);
-  if (closing_) return;
-  queued_.push_back(protocol::encodeFrame(frame, sequence_++, options_.maxPayload));
+  if (closing_ || !sendError_.empty()) return;
+  startLocked(frame.type, std::move(frame.payload));
+}
+
+bool MpiPortChannel::startLocked(protocol::MessageType type, std::vector<std::uint8_t>&& payload) {
+  inFlight_.push_back(PendingSend{});
+  PendingSend& s = inFlight_.back(); // deque: stays in place while later sends are queued
+  s.payload = std::move(payload);
+  s.header = protocol::encodeHeader(type, s.payload.size(), sequence_++, options_.maxPayload);
+  // Header and payload as one message, straight from their own buffers.
+  MPI_Aint addresses[2];
+  MPI_Get_address(s.header.data(), &addresses[0]);
+  MPI_Get_address(s.payload.data(), &addresses[1]);
+  int lengths[2] = {static_cast<int>(protocol::kHeaderSize), static_cast<int>(s.payload.size())};
+  MPI_Datatype types[2] = {MPI_BYTE, MPI_BYTE};
+  MPI_Datatype message;
+  int rc = MPI_Type_create_struct(s.payload.empty() ? 1 : 2, lengths, addresses, types, &message);
+  if (rc == MPI_SUCCESS) rc = MPI_Type_commit(&message);
+  if (rc == MPI_SUCCESS) {
+    rc = MPI_Isend(MPI_BOTTOM, 1, message, peerRank_, kFrameTag, comm_, &s.request);
+    MPI_Type_free(&message); // freed when the send no longer needs it
+  }
+  if (rc != MPI_SUCCESS) {
+    s.request = MPI_REQUEST_NULL;
+    if (sendError_.empty()) sendError_ = "connection lost: MPI_Isend: " + mpiErrorText(rc);
+    return false;
+  }
+  return true;
 }
 
 void MpiPortChannel::close() {
@@ -61,35 +94,39 @@ void MpiPortChannel::fail(const std::string& message) {
 bool MpiPortChannel::progress() {
   if (done_) return false;
   bool busy = false;
-  bool closing;
+  bool closing, drained;
+  std::string error;
   {
     std::lock_guard lock(mutex_);
     closing = closing_;
-    // Heartbeat after send silence, as on TCP, so the peer's watchdog sees a live link.
-    if (!closing && queued_.empty() && inFlight_.empty() && secondsSince(lastSend_) >= options_.heartbeat)
-      queued_.push_back(protocol::encodeFrame(protocol::Frame{protocol::MessageType::Heartbeat, {}},
-                                              sequence_++));
-    while (!queued_.empty()) {
-      inFlight_.push_back(PendingSend{std::move(queued_.front()), MPI_REQUEST_NULL});
-      queued_.pop_front();
-      auto& s = inFlight_.back();
-      if (!check(MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, peerRank_, kFrameTag,
-                           comm_, &s.request),
-                 "MPI_Isend"))
-        return true;
+    error = sendError_;
+    // Heartbeat after send silence, as on TCP, so the peer's watchdog sees a live link. The
+    // accepting end waits for the first frame: two ends that send their first messages at once
+    // make Open MPI's TCP transport race two connects between them, which on a loaded machine
+    // lost one ("connect() to ...:1029 failed", the link then silent until peer-timeout).
+    if (error.empty() && !closing && inFlight_.empty() && (initiator_ || heard_) &&
+        secondsSince(lastSend_) >= options_.heartbeat)
+      startLocked(protocol::MessageType::Heartbeat, {});
+    while (error.empty() && !inFlight_.empty()) {
+      int complete = 0;
+      const int rc = MPI_Test(&inFlight_.front().request, &complete, MPI_STATUS_IGNORE);
+      if (rc != MPI_SUCCESS) {
+        error = "connection lost: MPI_Test: " + mpiErrorText(rc);
+        break;
+      }
+      if (!complete) break;
+      inFlight_.pop_front();
+      lastSend_ = Inbox::Clock::now();
       busy = true;
     }
+    drained = inFlight_.empty();
+    if (error.empty()) error = sendError_;
   }
-  while (!inFlight_.empty()) {
-    int complete = 0;
-    if (!check(MPI_Test(&inFlight_.front().request, &complete, MPI_STATUS_IGNORE), "MPI_Test"))
-      return true;
-    if (!complete) break;
-    inFlight_.pop_front();
-    lastSend_ = Inbox::Clock::now();
-    busy = true;
+  if (!error.empty()) {
+    fail(error);
+    return true;
   }
-  if (closing && inFlight_.empty()) {
+  if (closing && drained) {
     if (!closeSent_) {
       // Fire and forget: the peer may be gone already, and nothing waits for this request.
       MPI_Request request;
@@ -106,35 +143,62 @@ bool MpiPortChannel::progress() {
   if (!check(MPI_Iprobe(peerRank_, MPI_ANY_TAG, comm_, &arrived, &status), "MPI_Iprobe")) return true;
   if (arrived) {
     busy = true;
-    int count = 0;
-    MPI_Get_count(&status, MPI_BYTE, &count);
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
-    if (!check(MPI_Recv(bytes.data(), count, MPI_BYTE, peerRank_, status.MPI_TAG, comm_, MPI_STATUS_IGNORE),
-               "MPI_Recv"))
-      return true;
-    lastReceive_ = Inbox::Clock::now();
-    if (status.MPI_TAG == kCloseTag) {
-      done_ = true;
-      inbox_.push(Event{Event::Kind::Closed, id(), {}, "closed the connection", nullptr});
-      return true;
-    }
-    try {
-      decoder_.feed(bytes);
-      while (auto frame = decoder_.next()) {
-        if (frame->type == protocol::MessageType::Heartbeat) continue;
-        inbox_.push(Event{Event::Kind::Frame, id(), std::move(*frame), {}, nullptr});
-      }
-      if (decoder_.pending() > 0) throw protocol::ProtocolError("truncated frame in one MPI message");
-    } catch (const protocol::ProtocolError& e) {
-      fail(e.what());
-      return true;
-    }
+    receive(status);
+    if (done_) return true;
   }
   const double silent = secondsSince(lastReceive_);
-  if (silent > options_.peerTimeout)
+  // Until the run started the handshake bound applies (coupler.connect-timeout): the coupler's
+  // MPI_Comm_accept of another participant was measured to stall its heartbeats for over 3 s.
+  const bool started = established_;
+  const double limit = started ? options_.peerTimeout : std::max(options_.peerTimeout, options_.firstFrameTimeout);
+  if (silent > limit)
     fail("no data or heartbeat for " + std::to_string(static_cast<int>(silent)) +
-         " s (coupler.peer-timeout): the peer hangs or the link is cut");
+         (started ? " s (coupler.peer-timeout): the peer hangs or the link is cut"
+                  : " s while the run was starting (coupler.connect-timeout): the peer hangs"));
   return busy;
+}
+
+void MpiPortChannel::receive(const MPI_Status& probed) {
+  int count = 0;
+  MPI_Get_count(&probed, MPI_BYTE, &count);
+  lastReceive_ = Inbox::Clock::now();
+  heard_ = true;
+  if (probed.MPI_TAG == kCloseTag || count < static_cast<int>(protocol::kHeaderSize)) {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count));
+    if (!check(MPI_Recv(bytes.data(), count, MPI_BYTE, peerRank_, probed.MPI_TAG, comm_, MPI_STATUS_IGNORE),
+               "MPI_Recv"))
+      return;
+    if (probed.MPI_TAG == kCloseTag) {
+      done_ = true;
+      inbox_.push(Event{Event::Kind::Closed, id(), {}, "closed the connection", nullptr});
+      return;
+    }
+    fail("truncated frame: an MPI message of " + std::to_string(count) + " bytes, shorter than a header");
+    return;
+  }
+  // Header and payload straight into their own buffers: the payload vector becomes the frame's.
+  std::array<std::uint8_t, protocol::kHeaderSize> header{};
+  std::vector<std::uint8_t> payload(static_cast<std::size_t>(count) - protocol::kHeaderSize);
+  MPI_Aint addresses[2];
+  MPI_Get_address(header.data(), &addresses[0]);
+  MPI_Get_address(payload.data(), &addresses[1]);
+  int lengths[2] = {static_cast<int>(protocol::kHeaderSize), static_cast<int>(payload.size())};
+  MPI_Datatype types[2] = {MPI_BYTE, MPI_BYTE};
+  MPI_Datatype message;
+  int rc = MPI_Type_create_struct(payload.empty() ? 1 : 2, lengths, addresses, types, &message);
+  if (rc == MPI_SUCCESS) rc = MPI_Type_commit(&message);
+  if (rc == MPI_SUCCESS) {
+    rc = MPI_Recv(MPI_BOTTOM, 1, message, peerRank_, probed.MPI_TAG, comm_, MPI_STATUS_IGNORE);
+    MPI_Type_free(&message);
+  }
+  if (!check(rc, "MPI_Recv")) return;
+  try {
+    protocol::Frame frame = decoder_.take(header.data(), std::move(payload));
+    if (frame.type != protocol::MessageType::Heartbeat)
+      inbox_.push(Event{Event::Kind::Frame, id(), std::move(frame), {}, nullptr});
+  } catch (const protocol::ProtocolError& e) {
+    fail(e.what());
+  }
 }
 
 // --- listener --------------------------------------------------------------------------------
@@ -206,7 +270,7 @@ void MpiPortListener::acceptLoop() {
       owed_ -= ranks;
     }
     for (int r = 0; r < ranks; ++r) {
-      auto channel = std::make_shared<MpiPortChannel>(nextChannelId(), intercomm, r, inbox_, options_);
+      auto channel = std::make_shared<MpiPortChannel>(nextChannelId(), intercomm, r, inbox_, options_, false);
       if (ranks > 1) channel->setPeer("mpi-port peer rank " + std::to_string(r));
       inbox_.push(Event{Event::Kind::Connected, channel->id(), {}, {}, channel});
       MpiEngine::instance().add(channel);
@@ -216,14 +280,46 @@ void MpiPortListener::acceptLoop() {
 
 // --- connector -------------------------------------------------------------------------------
 
+ConnectLock::ConnectLock(const std::string& path, double timeout) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd_ < 0) throw PeerError("cannot open " + path + " (the mpi-port connect lock): " + std::strerror(errno));
+  const auto deadline = Inbox::Clock::now() + std::chrono::duration<double>(timeout);
+  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (Inbox::Clock::now() > deadline) {
+      release();
+      throw PeerError("another participant held " + path + " (it connects to the coupler over "
+                      "mpi-port) for more than " + std::to_string(static_cast<int>(timeout)) +
+                      " s (coupler.connect-timeout); is a stale participant of this run still alive?");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void ConnectLock::release() {
+  if (fd_ < 0) return;
+  ::flock(fd_, LOCK_UN);
+  ::close(fd_);
+  fd_ = -1;
+}
+
 std::shared_ptr<MpiPortChannel> connectMpiPort(const std::string& address, Inbox& inbox,
                                                ChannelOptions options, double timeout,
-                                               MPI_Comm group) {
+                                               MPI_Comm group, const std::string& lockPath,
+                                               ConnectLock* lock) {
   const std::string prefix = "mpi-port:";
   if (address.rfind(prefix, 0) != 0)
     throw ConfigError("address '" + address + "' is not an MPI port (expected mpi-port:NAME)");
   const std::string port = address.substr(prefix.size());
   MpiEngine& engine = MpiEngine::instance();
+  const auto start = Inbox::Clock::now();
+  int rank = 0;
+  MPI_Comm_rank(group, &rank);
+  // Rank 0 takes the lock; the other ranks wait for it inside the collective connect.
+  if (!lockPath.empty() && rank == 0) {
+    ConnectLock taken(lockPath, timeout);
+    if (lock) *lock = std::move(taken);
+  }
+  timeout = std::max(1.0, timeout - secondsSince(start));
   struct Result {
     int rc = MPI_SUCCESS;
     MPI_Comm comm = MPI_COMM_NULL;
@@ -246,7 +342,7 @@ std::shared_ptr<MpiPortChannel> connectMpiPort(const std::string& address, Inbox
   const Result r = future.get();
   if (r.rc != MPI_SUCCESS)
     throw PeerError("cannot connect to the coupler at " + address + ": " + mpiErrorText(r.rc));
-  auto channel = std::make_shared<MpiPortChannel>(nextChannelId(), r.comm, 0, inbox, options);
+  auto channel = std::make_shared<MpiPortChannel>(nextChannelId(), r.comm, 0, inbox, options, true);
   channel->setPeer("coupler at " + address);
   engine.keep(new MPI_Comm(r.comm));
   engine.add(channel);

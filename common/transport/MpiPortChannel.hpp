@@ -11,6 +11,8 @@
 
 #include <mpi.h>
 
+#include <array>
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <thread>
@@ -23,9 +25,14 @@ public:
   static constexpr int kCloseTag = 18;
 
   /// `peer`: the rank in the intercommunicator's remote group this channel talks to.
-  MpiPortChannel(ChannelId id, MPI_Comm intercomm, int peer, Inbox& inbox, ChannelOptions options);
+  /// `initiator`: this end connected (and speaks first). The accepting end sends nothing, not
+  /// even a heartbeat, before the first frame arrived: see the file comment of the .cpp.
+  MpiPortChannel(ChannelId id, MPI_Comm intercomm, int peer, Inbox& inbox, ChannelOptions options,
+                 bool initiator);
   void send(const protocol::Frame& frame) override;
+  void send(protocol::Frame&& frame) override;
   void close() override;
+  void markEstablished() override { established_ = true; }
 
   /// Progress thread only: one round of sends, receives and timers. True if anything moved.
   bool progress();
@@ -37,26 +44,37 @@ public:
   }
 
 private:
+  /// One frame in flight: header and payload sent in place as one MPI message (a struct
+  /// datatype over both buffers), so the payload is never copied into a frame buffer.
   struct PendingSend {
-    std::vector<std::uint8_t> bytes;
+    std::array<std::uint8_t, protocol::kHeaderSize> header{};
+    std::vector<std::uint8_t> payload;
     MPI_Request request = MPI_REQUEST_NULL;
   };
   void fail(const std::string& message);
   bool check(int rc, const char* what);
+  /// mutex_ held: starts MPI_Isend of `payload` (sent from the caller's thread, so a send does
+  /// not wait for the progress thread to wake). False after a failed MPI call (error stored).
+  bool startLocked(protocol::MessageType type, std::vector<std::uint8_t>&& payload);
+  void receive(const MPI_Status& status);
 
   MPI_Comm comm_;
   int peerRank_;
   Inbox& inbox_;
   ChannelOptions options_;
   protocol::FrameDecoder decoder_;
-  std::mutex mutex_; ///< guards queued_, sequence_, closing_ (application threads vs progress)
-  std::deque<std::vector<std::uint8_t>> queued_;
+  std::mutex mutex_; ///< guards inFlight_, sequence_, closing_, sendError_ (callers vs progress)
+  std::deque<PendingSend> inFlight_;
   std::uint32_t sequence_ = 0;
   bool closing_ = false;
+  std::string sendError_; ///< an MPI_Isend failed on a caller's thread: fail() on progress
   // Progress-thread state:
-  std::deque<PendingSend> inFlight_;
   bool closeSent_ = false;
   bool done_ = false;
+  bool initiator_ = false;
+  bool heard_ = false; ///< a message arrived from the peer
+  std::atomic<bool> established_{false};
+
   Inbox::Clock::time_point lastReceive_, lastSend_;
 };
 
@@ -87,11 +105,38 @@ private:
   std::thread thread_;
 };
 
+/// One MPI job of a run connecting at a time: an exclusive flock() on a file in the run
+/// directory, taken by rank 0 of the connecting group before MPI_Comm_connect and released once
+/// the coupler has answered (Welcome), i.e. once its MPI_Comm_accept for this job has returned.
+/// The coupler accepts one job at a time anyway; this keeps a second job's connect from meeting
+/// an accept still busy with the first (defensive: the hangs measured in issue 8 came from two
+/// runs starting at once on one machine, which this lock does not cover, see tests/CMakeLists).
+class ConnectLock {
+public:
+  ConnectLock() = default;
+  /// Waits up to `timeout` s for the lock at `path`; throws PeerError naming the file on expiry.
+  ConnectLock(const std::string& path, double timeout);
+  ~ConnectLock() { release(); }
+  ConnectLock(ConnectLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  ConnectLock& operator=(ConnectLock&& other) noexcept {
+    std::swap(fd_, other.fd_);
+    return *this;
+  }
+  void release();
+
+private:
+  int fd_ = -1;
+};
+
 /// Connects to "mpi-port:NAME" within `timeout` seconds, else throws PeerError (the connect call
 /// is left behind, and MpiEngine::shutdown will not wait for it). Collective over `group`: every
 /// rank of a parallel participant calls it with MPI_COMM_WORLD, a serial one with MPI_COMM_SELF.
+/// With a `lockPath`, rank 0 of `group` first takes a ConnectLock there (returned in `lock`,
+/// to be released once the coupler answered); the wait counts against `timeout`.
 std::shared_ptr<MpiPortChannel> connectMpiPort(const std::string& address, Inbox& inbox,
                                                ChannelOptions options, double timeout,
-                                               MPI_Comm group = MPI_COMM_SELF);
+                                               MPI_Comm group = MPI_COMM_SELF,
+                                               const std::string& lockPath = {},
+                                               ConnectLock* lock = nullptr);
 
 } // namespace systole::transport

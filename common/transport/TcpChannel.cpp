@@ -48,20 +48,24 @@ void TcpChannel::start() {
   });
 }
 
-void TcpChannel::send(const protocol::Frame& frame) {
+void TcpChannel::send(const protocol::Frame& frame) { send(protocol::Frame(frame)); }
+
+void TcpChannel::send(protocol::Frame&& frame) {
   if (frame.payload.size() > options_.maxPayload)
     throw protocol::ProtocolError(protocol::toString(frame.type) + " message to " + peer() +
                                   " has " + std::to_string(frame.payload.size()) +
                                   " bytes, over the frame limit of " +
                                   std::to_string(options_.maxPayload) +
                                   "; raise coupler.max-frame-mib");
-  // Encoded here (one copy of the payload), numbered on the io thread, where the order is kept.
-  auto bytes = std::make_shared<std::vector<std::uint8_t>>(
-      protocol::encodeFrame(frame, 0, options_.maxPayload));
-  asio::post(socket_.get_executor(), [self = shared_from_this(), bytes] {
+  // The payload moves to the io thread (no copy); the header is made there, where the sequence
+  // order is kept.
+  auto out = std::make_shared<Outgoing>();
+  out->payload = std::move(frame.payload);
+  asio::post(socket_.get_executor(), [self = shared_from_this(), out, type = frame.type] {
     if (self->done_ || self->closing_) return;
-    protocol::setSequence(*bytes, self->sendSequence_++);
-    self->writeQueue_.push_back(std::move(*bytes));
+    out->header = protocol::encodeHeader(type, out->payload.size(), self->sendSequence_++,
+                                         self->options_.maxPayload);
+    self->writeQueue_.push_back(std::move(*out));
     self->writeNext();
   });
 }
@@ -114,7 +118,9 @@ void TcpChannel::onRead(const boost::system::error_code& ec, std::size_t n) {
 void TcpChannel::writeNext() {
   if (writing_ || writeQueue_.empty() || done_) return;
   writing_ = true;
-  asio::async_write(socket_, asio::buffer(writeQueue_.front()),
+  const Outgoing& out = writeQueue_.front();
+  const std::array<asio::const_buffer, 2> buffers{asio::buffer(out.header), asio::buffer(out.payload)};
+  asio::async_write(socket_, buffers,
                     [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
                       self->writing_ = false;
                       if (self->done_) return;
@@ -138,8 +144,8 @@ void TcpChannel::armTimer() {
                         " s (coupler.peer-timeout): the peer hangs or the link is cut");
     const double quiet = std::chrono::duration<double>(now - self->lastSend_).count();
     if (!self->closing_ && quiet >= self->options_.heartbeat && self->writeQueue_.empty()) {
-      self->writeQueue_.push_back(protocol::encodeFrame(
-          protocol::Frame{protocol::MessageType::Heartbeat, {}}, self->sendSequence_++));
+      self->writeQueue_.push_back(Outgoing{
+          protocol::encodeHeader(protocol::MessageType::Heartbeat, 0, self->sendSequence_++), {}});
       self->writeNext();
     }
     self->armTimer();

@@ -21,6 +21,7 @@ public:
   /// Begins reading and heartbeats. Call once, after the shared_ptr exists.
   void start();
   void send(const protocol::Frame& frame) override;
+  void send(protocol::Frame&& frame) override;
   void close() override;
 
 private:
@@ -37,7 +38,12 @@ private:
   ChannelOptions options_;
   protocol::FrameDecoder decoder_;
   std::array<std::uint8_t, 1 << 16> readBuffer_{};
-  std::deque<std::vector<std::uint8_t>> writeQueue_;
+  /// Header and payload written from their own buffers (one gathered write, no frame copy).
+  struct Outgoing {
+    std::array<std::uint8_t, protocol::kHeaderSize> header{};
+    std::vector<std::uint8_t> payload;
+  };
+  std::deque<Outgoing> writeQueue_;
   std::uint32_t sendSequence_ = 0;
   bool writing_ = false;
   bool closing_ = false; ///< close() requested: finish writes, then shut down

@@ -112,6 +112,7 @@ int Coupler::run() {
   options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
   options.heartbeat = scene_.coupler.heartbeat;
   options.peerTimeout = scene_.coupler.peerTimeout;
+  options.firstFrameTimeout = scene_.coupler.connectTimeout;
   // mpi-port: the rendezvous server first (MPI_Init reads its URI), then the port.
   std::optional<transport::OmpiServer> ompiServer;
   std::unique_ptr<transport::Listener> listenerPtr;

@@ -78,6 +78,8 @@ void ParticipantHub::gather(double timeout) {
     throw PeerError(message);
   }
   running_ = true;
+  for (auto& [name, l] : links_)
+    for (auto& r : l.ranks) r.channel->markEstablished(); // no more accepts: peer-timeout holds
   log::info("all ", links_.size(), " participants initialized");
 }
 
@@ -275,8 +277,12 @@ void ParticipantHub::sendStep(const std::string& participant, const protocol::St
   l.window = step.window;
   if (l.ranks.size() == 1) return l.ranks.front().channel->send(protocol::encode(step));
   for (Rank& r : l.ranks) {
-    protocol::Step part = step;
-    part.data.clear();
+    protocol::Step part;
+    part.action = step.action;
+    part.writeCheckpoint = step.writeCheckpoint;
+    part.window = step.window;
+    part.windowStart = step.windowStart;
+    part.windowSize = step.windowSize;
     for (const auto& b : step.data)
       part.data.push_back(slice(b, r.offset.at(b.mesh), r.parts.at(b.mesh)->coordinates.size() / 3));
     r.channel->send(protocol::encode(part));

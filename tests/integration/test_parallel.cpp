@@ -1,5 +1,5 @@
-// Parallel participants: the solver dummies on 2 MPI ranks each (mpirun, started by `systole run`)
-// against the same scene on 1 rank. Each rank registers a contiguous half of its mesh; the coupler
+// Parallel participants: the solver dummies and the 1D elastic tube on 2 MPI ranks each (mpirun,
+// started by `systole run`) against the same scenes on 1 rank. Each rank registers a contiguous half of its mesh; the coupler
 // assembles the halves into the one mesh it maps. The arithmetic of the coupler does not depend
 // on how the mesh arrived (same vertex order, same values), so the results must be bitwise equal.
 #include "support/Csv.hpp"
@@ -34,26 +34,29 @@ launcher::Environment mpiEnvironment(const std::string& out) {
 
 /// Runs `sceneText` through the launcher in a fresh directory; returns the directory and sets
 /// `log` to the run's output.
-std::string runScene(const std::string& name, const std::string& sceneText, std::string& log) {
-  const std::string out = freshDir(name + (overMpiPort() ? "-mpi" : ""));
+std::string runScene(const std::string& name, const std::string& sceneText, std::string& log,
+                     bool dummies = true) {
+  const std::string out =
+      freshDir(name + (overMpiPort() ? "-mpi-" : "-") + std::to_string(::getpid()));
   const std::string scene = out + "/scene.yaml";
   std::ofstream(scene) << (overMpiPort() ? withMpiPort(sceneText) : sceneText);
   auto run = runToEnd(bin("systole"), {"run", scene}, mpiEnvironment(out), 90);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
-  CHECK_THAT(run.out + run.err, Catch::Contains("every window matched the fixed point"));
+  if (dummies) CHECK_THAT(run.out + run.err, Catch::Contains("every window matched the fixed point"));
   log = run.out + run.err;
   return out;
 }
 
 } // namespace
 
-// Over TCP only in CI: over MPI ports this case failed about 1 run in 4 on the loaded 2-core CI
-// machine (a participant loses the coupler during initialize, Open MPI's TCP connect to the
-// machine's own eth0 address timing out); run it by hand with SYSTOLE_TEST_TRANSPORT=mpi-port.
-// Open issue-8 item.
+// Over TCP and MPI ports. Over MPI ports this case failed about 1 run in 4 in CI: the coupler's
+// heartbeats stalled while it accepted the other participant, and the first to connect timed
+// out at peer-timeout (fixed: connect-timeout bounds the start, see ChannelOptions); and two
+// mpi-port runs starting at once on one machine hang in Open MPI (ctest runs them one at a
+// time, RESOURCE_LOCK in tests/CMakeLists.txt).
 TEST_CASE("solver dummies on 2 ranks per participant reproduce the 1-rank run bitwise",
-          "[integration][parallel]") {
+          "[integration][parallel][transport]") {
   const std::string parallel = readText(source("configs/solverdummies-parallel.yaml"));
   std::string serial = parallel;
   for (auto at = serial.find(", ranks: 2"); at != std::string::npos; at = serial.find(", ranks: 2"))
@@ -75,6 +78,38 @@ TEST_CASE("solver dummies on 2 ranks per participant reproduce the 1-rank run bi
   }
   CHECK(withoutWallTime(readText(one + "/iterations.csv")) ==
         withoutWallTime(readText(two + "/iterations.csv")));
+}
+
+// The fluid (tube-1d) gathers the area and solves the whole tube on every rank; the wall
+// (tube-wall-1d) solves only its share. The coupler sees the 1-rank meshes in the 1-rank order,
+// so mapping, IQN-ILS and convergence do the same arithmetic: bitwise equal outputs.
+TEST_CASE("tube-1d on 2 ranks per participant reproduces the 1-rank run bitwise",
+          "[integration][parallel][transport]") {
+  // The whole scene (100 windows, IQN-ILS reusing 8 windows): about 2 s a run.
+  const std::string parallel = readText(source("configs/elastic-tube-1d-parallel.yaml"));
+  std::string serial = parallel;
+  for (auto at = serial.find("    ranks: 2\n"); at != std::string::npos; at = serial.find("    ranks: 2\n"))
+    serial.erase(at, 13);
+  REQUIRE(serial != parallel);
+
+  std::string log;
+  const std::string one = runScene("tube-1rank", serial, log, false);
+  const std::string two = runScene("tube-2ranks", parallel, log, false);
+  CHECK_THAT(log, Catch::Contains("'Fluid-Nodes' of 'Fluid': 101 vertices from 2 ranks") &&
+                      Catch::Contains("'Solid-Nodes' of 'Solid': 101 vertices from 2 ranks"));
+  for (const std::string watch : {"inlet", "middle", "outlet"}) {
+    INFO("watch point " << watch);
+    const std::string a = readText(one + "/watch-" + watch + ".csv");
+    const std::string b = readText(two + "/watch-" + watch + ".csv");
+    CHECK(std::count(a.begin(), a.end(), '\n') == 101); // header + 100 windows
+    CHECK(a == b);
+  }
+  const std::string iterations = withoutWallTime(readText(one + "/iterations.csv"));
+  CHECK(iterations == withoutWallTime(readText(two + "/iterations.csv")));
+  // The coupling really iterated (a case that converged at once would compare little).
+  const auto columns = readCsv(one + "/iterations.csv");
+  REQUIRE(columns.at("iterations").size() == 100);
+  for (double n : columns.at("iterations")) CHECK(n > 1);
 }
 
 TEST_CASE("a participant started with the wrong number of ranks is refused, naming the key",

@@ -94,6 +94,24 @@ TEST_CASE("Launcher stops everything when one participant fails", "[launcher][La
   CHECK(run.gone("coupler"));
 }
 
+TEST_CASE("Launcher's verdict names the participant the coupler reported, not the first to exit",
+          "[launcher][Launcher]") {
+  // After a cut link the participant on the other side of the coupler often exits first (it
+  // lost the coupler); the coupler's own message says which link broke.
+  FakeRun run;
+  run.coupler(listening + "echo '@systole progress window=1 windows=10 time=0.1 iterations=3 converged=1'\n"
+                          "sleep 0.8\necho '[coupler] error: participant '\\''Solid'\\'' lost: no data or "
+                          "heartbeat for 3 s in window 2' >&2\nexit 1\n");
+  run.participant("Fluid", "sleep 0.3\necho 'error: lost the coupler' >&2\nexit 1\n");
+  run.participant("Solid", "sleep 20\n");
+
+  CHECK(run.run() == exitFailure);
+  INFO("stdout:\n" << run.out.str() << "\nstderr:\n" << run.err.str());
+  CHECK(contains(run.err, "Fluid exited with code 1"));
+  CHECK(contains(run.out, "scene fake: FAILED (coupler: participant 'Solid' lost: no data or heartbeat"));
+  CHECK(run.gone("Solid"));
+}
+
 TEST_CASE("Launcher --quiet shows only error lines, and the culprit's last lines", "[launcher][Launcher]") {
   FakeRun run;
   run.options.quiet = true;
