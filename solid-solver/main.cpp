@@ -12,13 +12,14 @@
 //    lists the same x in the opposite order, so the coupler's mapping has real work to do.
 //  - solid-fe: nonlinear finite elements on a gmsh mesh (solid-solver/fe). Coupled, its vertices
 //    are the nodes of the `interface` group; it reads Pressure or Traction there and writes
-//    Displacement. Implicit coupling checkpoints the full state (u, v, a, t).
+//    Displacement, and DisplacementDelta (the change since the window's start) when an exchange
+//    carries it. Implicit coupling checkpoints the full state (u, v, a, t).
 // --standalone runs solid-fe with the loads of its settings (participant defaults to "Solid").
 // Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error
 // (systole::guardedMain).
 #include "common/Error.hpp"
-#include "common/Log.hpp"
 #include "common/GuardedMain.hpp"
+#include "common/Log.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 #include "common/fem/PetscSession.hpp"
 #include "solid-solver/fe/SolidFeCase.hpp"
@@ -60,19 +61,19 @@ CommandLine parse(int argc, char** argv) {
   return result;
 }
 
-void runTubeWall(const CommandLine& args, const std::string& meshName,
 // This process's place among the participant's ranks, as mpirun sets it; 0 of 1 when alone.
 int envInt(const char* key, int fallback) {
   const char* value = std::getenv(key);
   return value && *value ? std::atoi(value) : fallback;
 }
 
+void runTubeWall(const CommandLine& args, const std::string& meshName,
                  const systole::solid::TubeWall1dSettings& settings) {
-  const systole::solid::TubeWall1d wall(settings);
   // On N ranks (participants.NAME.ranks) the wall is really split: the tube law is pointwise, so
   // each rank owns a contiguous share of the (outlet-first) vertex list and solves only that,
   // with no MPI between the ranks. The coupler joins the shares in rank order: the 1-rank mesh.
   const int rank = envInt("OMPI_COMM_WORLD_RANK", 0), size = envInt("OMPI_COMM_WORLD_SIZE", 1);
+  const systole::solid::TubeWall1d wall(settings);
   const int total = wall.vertexCount();
   const int first = static_cast<int>(static_cast<long>(rank) * total / size);
   const int n = static_cast<int>(static_cast<long>(rank + 1) * total / size) - first;
@@ -138,18 +139,24 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   participant.setMeshVertices(meshName, coordinates, ids);
   const int readDim = participant.getDataDimensions(meshName, settings.readData);
   const int writeDim = participant.getDataDimensions(meshName, "Displacement");
+  const bool writeDelta = participant.writesData(meshName, "DisplacementDelta");
   if (!pressure && readDim < dim)
     throw ConfigError(args.scene + ": Traction must have " + std::to_string(dim) + " components");
   std::vector<double> readValues(static_cast<std::size_t>(n) * readDim, 0.0);
   std::vector<double> displacement(static_cast<std::size_t>(n) * writeDim, 0.0);
+  std::vector<double> delta(writeDelta ? displacement.size() : 0, 0.0);
   auto gatherDisplacement = [&](const Eigen::VectorXd& u, std::vector<double>& out) {
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < writeDim; ++k) out[i * writeDim + k] = k < dim ? u[nodes[i] * dim + k] : 0.0;
   };
-  if (participant.requiresInitialData()) participant.writeData(meshName, "Displacement", ids, displacement);
+  if (participant.requiresInitialData()) {
+    participant.writeData(meshName, "Displacement", ids, displacement);
+    if (writeDelta) participant.writeData(meshName, "DisplacementDelta", ids, delta);
+  }
   participant.initialize();
 
   solid::SolidState checkpoint = integrator.state();
+  Eigen::VectorXd windowStart = integrator.state().u; // DisplacementDelta's reference
   int output = 0;
   problem.writeOutput(output);
   while (participant.isCouplingOngoing()) {
@@ -163,10 +170,15 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
     integrator.step(dt);
     gatherDisplacement(integrator.state().u, displacement);
     participant.writeData(meshName, "Displacement", ids, displacement);
+    if (writeDelta) {
+      gatherDisplacement(integrator.state().u - windowStart, delta);
+      participant.writeData(meshName, "DisplacementDelta", ids, delta);
+    }
     participant.advance(dt);
     if (participant.requiresReadingCheckpoint()) {
       integrator.restore(checkpoint);
     } else if (participant.isTimeWindowComplete()) {
+      windowStart = integrator.state().u;
       problem.writeOutput(++output);
     }
   }

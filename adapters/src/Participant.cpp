@@ -296,6 +296,11 @@ int Participant::getDataDimensions(std::string_view mesh, std::string_view data)
   return i.buffer(i.reads_, mesh, data, "getDataDimensions()", "write or read").dimension;
 }
 
+bool Participant::writesData(std::string_view mesh, std::string_view data) const {
+  impl_->mesh(mesh, "writesData()");
+  return impl_->writes_.count({std::string(mesh), std::string(data)}) > 0;
+}
+
 void Participant::setMeshVertices(std::string_view meshName, std::span<const double> coordinates,
                                   std::span<VertexID> ids) {
   impl_->require(State::Defining, "setMeshVertices()");

@@ -70,6 +70,9 @@ int systole_get_data_dimensions(systole_participant* p, const char* mesh, const 
                                 int* dimensions) {
   return guarded(p, [&](systole::Participant& s) { *dimensions = s.getDataDimensions(mesh, data); });
 }
+int systole_writes_data(systole_participant* p, const char* mesh, const char* data, int* result) {
+  return guarded(p, [&](systole::Participant& s) { *result = s.writesData(mesh, data) ? 1 : 0; });
+}
 int systole_requires_initial_data(systole_participant* p, int* result) {
   return guarded(p, [&](systole::Participant& s) { *result = s.requiresInitialData(); });
 }

@@ -21,7 +21,7 @@ bool isImplicitName(const std::string& s) { return s == kImplicit || s == kParal
 // Data names every solver agrees on, with their dimension; other names need `dimension:`.
 const std::map<std::string, int> kKnownData = {
     {"Pressure", 1}, {"CrossSectionLength", 1}, {"Temperature", 1}, {"Displacement", 3},
-    {"Force", 3},    {"Traction", 3},           {"Velocity", 3}};
+    {"DisplacementDelta", 3}, {"Force", 3}, {"Traction", 3}, {"Velocity", 3}};
 
 std::vector<std::string> knownDataNames() {
   std::vector<std::string> names;

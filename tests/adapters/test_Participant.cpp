@@ -116,6 +116,12 @@ TEST_CASE("the C API reports failures through return codes and messages", "[adap
   int dims = 0;
   CHECK(systole_get_data_dimensions(p, "Fluid-Nodes", "Force", &dims) == 0);
   CHECK(dims == 3);
+  int writes = -1;
+  CHECK(systole_writes_data(p, "Fluid-Nodes", "Force", &writes) == 0);
+  CHECK(writes == 1);
+  CHECK(systole_writes_data(p, "Fluid-Nodes", "Displacement", &writes) == 0); // read, not written
+  CHECK(writes == 0);
+  CHECK(systole_writes_data(p, "Solid-Nodes", "Force", &writes) == -1);
   CHECK(systole_advance(p, 0.1) == -1);
   CHECK_THAT(systole_last_error(p), Catch::Contains("before initialize()"));
   systole_destroy(p);

@@ -54,6 +54,9 @@ public:
   int getMeshDimensions(std::string_view mesh) const;
   /// 1 for scalar data, 3 for vector data.
   int getDataDimensions(std::string_view mesh, std::string_view data) const;
+  /// True when the scene has this participant write `data` on `mesh`: for optional outputs
+  /// (e.g. DisplacementDelta) that a solver produces only when some exchange carries them.
+  bool writesData(std::string_view mesh, std::string_view data) const;
   /// Adds vertices; `coordinates.size()` must be 3 × `ids.size()`. Fills `ids`.
   void setMeshVertices(std::string_view mesh, std::span<const double> coordinates,
                        std::span<VertexID> ids);

@@ -26,6 +26,8 @@ int systole_set_mesh_triangles(systole_participant* p, const char* mesh, int cou
 int systole_set_mesh_quads(systole_participant* p, const char* mesh, int count, const int* ids);
 int systole_get_data_dimensions(systole_participant* p, const char* mesh, const char* data,
                                 int* dimensions);
+/* *result = 1 when the scene has this participant write data on mesh, else 0. */
+int systole_writes_data(systole_participant* p, const char* mesh, const char* data, int* result);
 
 int systole_requires_initial_data(systole_participant* p, int* result);
 int systole_initialize(systole_participant* p);

@@ -296,8 +296,8 @@ TEST_CASE("exchanged data", "[scene][errors]") {
   CHECK(errorOf(editedAll({{"{data: Pressure, from", "{data: Pressur, from"},
                            {"{data: Pressure, rel", "{data: Pressur, rel"}})) ==
         "t.yaml:16: coupling.exchange[0].data: unknown data 'Pressur': give its dimension: (1 or "
-        "3), or use a known name (CrossSectionLength, Displacement, Force, Pressure, Temperature, "
-        "Traction, Velocity); did you mean 'Pressure'?");
+        "3), or use a known name (CrossSectionLength, Displacement, DisplacementDelta, Force, "
+        "Pressure, Temperature, Traction, Velocity); did you mean 'Pressure'?");
   CHECK(errorOf(edited("{data: CrossSectionLength, from: Solid, to: Fluid, initialize: true}",
                        "{data: Area, from: Solid, to: Fluid, dimension: 2}")) ==
         "t.yaml:17: coupling.exchange[1].dimension: '2' is not one of: 1, 3");
