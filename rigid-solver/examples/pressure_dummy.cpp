@@ -15,6 +15,7 @@
 // centre), so with a torsion spring k the coupled equilibrium is k φ = P(φ) A ((c - r)×n)·a.
 #include "common/Error.hpp"
 #include "common/GuardedMain.hpp"
+#include "common/ParticipantArguments.hpp"
 #include "common/Log.hpp"
 #include "rigid-solver/model/RigidSettings.hpp"
 #include "common/yaml/SceneParticipant.hpp"
@@ -57,25 +58,13 @@ double hingeAngle(const Plate& plate, const Vector3& x0, const Vector3& x) {
   return std::atan2(plate.axis.dot(a.cross(b)), a.dot(b));
 }
 
-std::string usage() { return "usage: systole-rigid-pressure-dummy --scene FILE --participant NAME [--check]"; }
-
 } // namespace
 
 int main(int argc, char** argv) {
-  std::string scenePath, name;
-  bool check = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--check") check = true;
-    else if (arg == "--scene" && i + 1 < argc) scenePath = argv[++i];
-    else if (arg == "--participant" && i + 1 < argc) name = argv[++i];
-    else {
-      systole::log::error("unknown argument '", arg, "'; ", usage());
-      return 2;
-    }
-  }
   return systole::guardedMain([&] {
-    if (scenePath.empty() || name.empty()) throw systole::ConfigError(usage());
+    const auto args = systole::parseParticipantArguments(argc, argv, "systole-rigid-pressure-dummy");
+    const std::string &scenePath = args.scene, &name = args.participant;
+    const bool check = args.check;
     systole::log::setTag(name + ":0");
     const auto scene = systole::yaml::Settings::loadFile(scenePath);
     const auto entry = systole::findSceneParticipant(scene, name);

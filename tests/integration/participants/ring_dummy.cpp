@@ -8,6 +8,7 @@
 // Settings (participants.NAME.settings): reads, writes (data names), gain, offset.
 #include "systole/Participant.hpp"
 #include "common/GuardedMain.hpp"
+#include "common/ParticipantArguments.hpp"
 #include "common/Log.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 
@@ -15,15 +16,10 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-  std::string scene, name;
-  bool check = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--check") check = true;
-    else if (arg == "--scene" && i + 1 < argc) scene = argv[++i];
-    else if (arg == "--participant" && i + 1 < argc) name = argv[++i];
-  }
   return systole::guardedMain([&] {
+    const auto args = systole::parseParticipantArguments(argc, argv, "systole-test-ring-dummy");
+    const std::string &scene = args.scene, &name = args.participant;
+    const bool check = args.check;
     const auto document = systole::yaml::Settings::loadFile(scene);
     const auto entry = systole::findSceneParticipant(document, name);
     systole::requireModel(entry, "ring", "systole-test-ring-dummy");

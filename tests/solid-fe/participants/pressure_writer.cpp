@@ -8,6 +8,7 @@
 // Model `uniform-pressure`, settings: {pressure: P [Pa], points: [[x, y, z], ...]}.
 #include "common/Error.hpp"
 #include "common/GuardedMain.hpp"
+#include "common/ParticipantArguments.hpp"
 #include "common/Log.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 #include "systole/Participant.hpp"
@@ -16,21 +17,10 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-  std::string scenePath, name;
-  bool check = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--check") check = true;
-    else if (arg == "--scene" && i + 1 < argc) scenePath = argv[++i];
-    else if (arg == "--participant" && i + 1 < argc) name = argv[++i];
-    else {
-      systole::log::error("unknown argument '", arg, "'; usage: systole-test-pressure-writer --scene FILE --participant NAME [--check]");
-      return 2;
-    }
-  }
   return systole::guardedMain([&] {
-    if (scenePath.empty() || name.empty())
-      throw systole::ConfigError("usage: systole-test-pressure-writer --scene FILE --participant NAME [--check]");
+    const auto args = systole::parseParticipantArguments(argc, argv, "systole-test-pressure-writer");
+    const std::string &scenePath = args.scene, &name = args.participant;
+    const bool check = args.check;
     systole::log::setTag(name + ":0");
     const auto scene = systole::yaml::Settings::loadFile(scenePath);
     const auto entry = systole::findSceneParticipant(scene, name);
