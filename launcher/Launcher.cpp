@@ -31,10 +31,11 @@ std::vector<std::string> participantNames(const config::Scene& scene) {
   return names;
 }
 
-/// Every participant's command line; all problems reported at once, then nullopt.
+/// Every participant's command line (for its `--check`, or for the run); all problems reported
+/// at once, then nullopt.
 std::optional<std::vector<ParticipantCommand>> participantCommands(const config::Scene& scene,
                                                                    const ExecutableResolver& resolver,
-                                                                   std::ostream& err) {
+                                                                   std::ostream& err, bool forCheck) {
   std::vector<ParticipantCommand> commands;
   bool ok = true;
   for (const auto& name : participantNames(scene)) {
@@ -44,7 +45,7 @@ std::optional<std::vector<ParticipantCommand>> participantCommands(const config:
       commands.push_back(makeParticipantCommand(*participant, absolutePath(scene.file), resolver));
       const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
       const std::string dir = overridden && *overridden ? overridden : scene.output.dir;
-      wrapForRanks(commands.back(), *participant, scene, absolutePath(dir), resolver);
+      wrapForRanks(commands.back(), *participant, scene, absolutePath(dir), resolver, forCheck);
       if (!participant->host.empty()) {
         const std::string& remote = participant->remoteCommand.empty() ? scene.coupler.remoteCommand
                                                                         : participant->remoteCommand;
@@ -80,7 +81,7 @@ int Launcher::check(const std::string& scenePath) {
 }
 
 int Launcher::check(const config::Scene& scene) {
-  auto commands = participantCommands(scene, resolverFor(options_), *options_.err);
+  auto commands = participantCommands(scene, resolverFor(options_), *options_.err, true);
   if (!commands) return exitConfigError;
   if (int code = SolverCheck::run(*commands, *options_.err, options_.checkTimeout); code != 0) return code;
   *options_.out << "scene OK: " << commands->size() << " participants, " << scene.time.windows << " windows\n"
@@ -106,7 +107,7 @@ int Launcher::run(const config::Scene& scene) {
     *options_.err << e.what() << '\n' << std::flush;
     return exitFailure;
   }
-  auto commands = participantCommands(scene, resolver, *options_.err);
+  auto commands = participantCommands(scene, resolver, *options_.err, false);
   if (!commands) return exitConfigError; // a solver vanished since the check
   CouplingRun run(scene, std::move(coupler), std::move(*commands), options_);
   return run.execute();

@@ -27,10 +27,10 @@ ParticipantCommand makeParticipantCommand(const config::ParticipantSettings& par
 
 void wrapForRanks(ParticipantCommand& command, const config::ParticipantSettings& participant,
                   const config::Scene& scene, const std::string& runDirectory,
-                  const ExecutableResolver& resolver) {
+                  const ExecutableResolver& resolver, bool forCheck) {
   if (participant.ranks <= 1) return;
   std::vector<std::string> args = {"-np", std::to_string(participant.ranks), "--oversubscribe"};
-  if (scene.coupler.listen == "mpi-port") {
+  if (scene.coupler.listen == "mpi-port" && !forCheck) {
     const char* own = std::getenv("OMPI_MCA_pmix_server_uri");
     args.push_back("--ompi-server");
     args.push_back(own && *own ? own : "file:" + runDirectory + "/.systole/ompi-server.uri");

@@ -27,10 +27,12 @@ ParticipantCommand makeParticipantCommand(const config::ParticipantSettings& par
 /// A participant with `ranks: N > 1` runs as its own MPI job: `mpirun -np N --oversubscribe
 /// [--ompi-server file:URI] SOLVER ARGS...`. Over mpi-port the job must share the coupler's
 /// ompi-server (in `runDirectory`, or $OMPI_MCA_pmix_server_uri when the user runs one).
-/// Unchanged for 1 rank. Throws ConfigError when mpirun cannot be found.
+/// Unchanged for 1 rank. Throws ConfigError when mpirun cannot be found. `forCheck` leaves the
+/// ompi-server out: a `--check` connects to nothing, and it runs before the coupler has written
+/// the server's URI (mpirun then complains about the missing file, and now and then crashes).
 void wrapForRanks(ParticipantCommand& command, const config::ParticipantSettings& participant,
                   const config::Scene& scene, const std::string& runDirectory,
-                  const ExecutableResolver& resolver);
+                  const ExecutableResolver& resolver, bool forCheck = false);
 
 /// Replaces every occurrence of each {key} in `text`.
 std::string substitute(std::string text, const std::string& scenePath, const std::string& participant);
