@@ -76,12 +76,13 @@ TEST_CASE("navier-stokes fluid coupled implicitly to a prescribed wall equals it
           "[integration][fluid]") {
   const std::string dir = freshDir("fluid-coupled-" + std::to_string(getpid()));
   const std::string scene = sceneFor(fluidScene(dir), dir);
-  auto run = runToEnd(bin("systole"), {"run", scene}, {}, 60);
+  // Bounded generously: about 7 s in a Release build, 45 s under the CI sanitizers at load 2.
+  auto run = runToEnd(bin("systole"), {"run", scene}, {}, 150);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
   const std::string coupled = dir + "/coupled";
   std::filesystem::rename(dir + "/fluid", coupled);
-  auto alone = runToEnd(bin("systole-fluid"), {"--standalone", scene, "--participant", "Fluid"}, {}, 60);
+  auto alone = runToEnd(bin("systole-fluid"), {"--standalone", scene, "--participant", "Fluid"}, {}, 150);
   INFO(alone.out << alone.err);
   REQUIRE(alone.status.success());
 
