@@ -66,6 +66,19 @@ struct Step {
   std::vector<DataBlock> data;  ///< data this participant reads, mapped to its mesh
 };
 
+/// `step` with no data: the header every rank of a parallel participant gets before its own
+/// slice of the data, without copying the whole payload per rank. A field added to Step belongs
+/// here too.
+inline Step withoutData(const Step& step) {
+  Step header;
+  header.action = step.action;
+  header.writeCheckpoint = step.writeCheckpoint;
+  header.window = step.window;
+  header.windowStart = step.windowStart;
+  header.windowSize = step.windowSize;
+  return header;
+}
+
 struct Advance {
   std::int64_t window = 0; ///< the window the participant completed (consistency check)
   std::vector<DataBlock> data;

@@ -277,12 +277,7 @@ void ParticipantHub::sendStep(const std::string& participant, const protocol::St
   l.window = step.window;
   if (l.ranks.size() == 1) return l.ranks.front().channel->send(protocol::encode(step));
   for (Rank& r : l.ranks) {
-    protocol::Step part;
-    part.action = step.action;
-    part.writeCheckpoint = step.writeCheckpoint;
-    part.window = step.window;
-    part.windowStart = step.windowStart;
-    part.windowSize = step.windowSize;
+    protocol::Step part = protocol::withoutData(step);
     for (const auto& b : step.data)
       part.data.push_back(slice(b, r.offset.at(b.mesh), r.parts.at(b.mesh)->coordinates.size() / 3));
     r.channel->send(protocol::encode(part));

@@ -193,16 +193,10 @@ void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eige
       const auto& ref = fem::ReferenceElement::of(block.type);
       const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), 2 * fem::degreeOf(block.type) + 1);
       const int n = block.nodesPerCell();
-      std::vector<int> local(n);
+      std::vector<int> local;
       for (int c = 0; c < block.size(); ++c) {
-        fem::cellCoordinates(mesh_, block, c, x);
+        loadFacet(load, block, c, u, load.follower, x, local);
         const int* nodes = block.cell(c);
-        for (int a = 0; a < n; ++a) {
-          local[a] = static_cast<int>(std::lower_bound(load.nodes.begin(), load.nodes.end(), nodes[a]) -
-                                      load.nodes.begin());
-          if (load.follower)
-            for (int k = 0; k < dim; ++k) x(a, k) += u[nodes[a] * dim + k];
-        }
         for (int q = 0; q < rule.size(); ++q) {
           fem::facetNormal(ref, x, rule.points[q], N, area);
           area *= load.signs[b][c] * rule.weights[q];
@@ -224,6 +218,21 @@ void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eige
   }
 }
 
+void SolidModel::loadFacet(const SurfaceLoad& load, const fem::CellBlock& block, int c,
+                           const Eigen::VectorXd& u, bool deformed, Eigen::MatrixXd& x,
+                           std::vector<int>& entries) const {
+  const int dim = dimension(), n = block.nodesPerCell();
+  fem::cellCoordinates(mesh_, block, c, x);
+  const int* nodes = block.cell(c);
+  entries.resize(n);
+  for (int a = 0; a < n; ++a) {
+    entries[a] = static_cast<int>(std::lower_bound(load.nodes.begin(), load.nodes.end(), nodes[a]) -
+                                  load.nodes.begin());
+    if (deformed)
+      for (int k = 0; k < dim; ++k) x(a, k) += u[nodes[a] * dim + k];
+  }
+}
+
 bool SolidModel::hasFollowerLoad() const {
   for (const auto& load : loads_)
     if (load.isPressure && load.follower) return true;
@@ -235,8 +244,8 @@ bool SolidModel::addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, f
   if (rank_ != 0) return true; // the ranks' parts are summed: the surface counts once
   const int dim = dimension();
   Eigen::MatrixXd x, dN, T, Kf;
-  Eigen::VectorXd N;
-  std::vector<int> dofs;
+  Eigen::VectorXd N, nodal;
+  std::vector<int> dofs, entries;
   for (const auto& load : loads_) {
     if (!load.isPressure || !load.follower) continue;
     for (std::size_t b = 0; b < load.facets.size(); ++b) {
@@ -245,17 +254,13 @@ bool SolidModel::addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, f
       const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), 2 * fem::degreeOf(block.type) + 1);
       const int n = block.nodesPerCell();
       dofs.resize(n * dim);
+      nodal.resize(n);
       for (int c = 0; c < block.size(); ++c) {
-        fem::cellCoordinates(mesh_, block, c, x);
+        loadFacet(load, block, c, u, true, x, entries);
         const int* nodes = block.cell(c);
-        Eigen::VectorXd nodal(n);
         for (int a = 0; a < n; ++a) {
-          nodal[a] = load.values[std::lower_bound(load.nodes.begin(), load.nodes.end(), nodes[a]) -
-                                 load.nodes.begin()];
-          for (int k = 0; k < dim; ++k) {
-            x(a, k) += u[nodes[a] * dim + k];
-            dofs[a * dim + k] = nodes[a] * dim + k;
-          }
+          nodal[a] = load.values[entries[a]];
+          for (int k = 0; k < dim; ++k) dofs[a * dim + k] = nodes[a] * dim + k;
         }
         Kf.setZero(n * dim, n * dim);
         for (int q = 0; q < rule.size(); ++q) {

@@ -98,6 +98,10 @@ private:
   int rank_ = 0, size_ = 1;
   std::vector<std::vector<int>> owner_; ///< per block, per cell: owning rank (empty: all mine)
   bool mine(std::size_t block, int cell) const { return owner_.empty() || owner_[block][cell] == rank_; }
+  /// Facet `c` of `block` (one of `load`'s): its node coordinates, moved by `u` when `deformed`,
+  /// and each node's entry in `load.nodes` (where its values are).
+  void loadFacet(const SurfaceLoad& load, const fem::CellBlock& block, int c, const Eigen::VectorXd& u,
+                 bool deformed, Eigen::MatrixXd& x, std::vector<int>& entries) const;
 };
 
 } // namespace systole::solid
