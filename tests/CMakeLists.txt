@@ -7,7 +7,7 @@ target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 # systole_test(NAME LIBS <libs...> [LABELS <labels...>]): one executable per source area from every
 # .cpp under tests/NAME, each TEST_CASE registered with ctest.
 function(systole_test name)
-  cmake_parse_arguments(arg "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(arg "" "TIMEOUT" "LIBS;LABELS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   # participants/: helper executables of an area's tests, each with its own main().
   list(FILTER sources EXCLUDE REGEX "/participants/")
@@ -24,8 +24,11 @@ function(systole_test name)
   if(NOT arg_LABELS)
     set(arg_LABELS unit)
   endif()
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 120)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${name}/"
-    PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 120)
+    PROPERTIES LABELS "${arg_LABELS}" TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
 systole_test(common LIBS systole_common)
@@ -35,7 +38,11 @@ systole_test(fluid-solver LIBS systole_fluid_models)
 systole_test(solid-solver LIBS systole_solid_models)
 systole_test(launcher LIBS systole_launcher_core)
 systole_test(rigid-solver LIBS systole_rigid_models LABELS unit)
-systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS integration)
+# Integration cases bound each process they start themselves (runToEnd); ctest's bound only
+# catches a hung test binary, so it must exceed theirs: the tube's tolerance sweep (two runs of
+# up to 240 s each) took 105 s alone under the CI sanitizers on this machine, over 120 s at -j2.
+systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS integration
+  TIMEOUT 480)
 systole_test(stability LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS stability)
 
 # Transport (issue 8): the transport-independent integration cases ([transport]) once more over MPI
