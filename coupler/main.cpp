@@ -1,11 +1,13 @@
 // systole-coupler SCENE — the coupling daemon. Exit codes: 0 done, 1 the run failed, 2 the scene
-// is invalid. The run token comes from $SYSTOLE_TOKEN (set by `systole run`) or is generated.
+// is invalid. The run token comes from $SYSTOLE_TOKEN or $SYSTOLE_TOKEN_FILE (set by `systole run`)
+// or is generated.
 #include "coupler/config/SceneLoader.hpp"
 #include "coupler/daemon/Coupler.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "common/transport/BufferMemory.hpp"
 #include "common/transport/MpiEngine.hpp"
+#include "common/transport/RunTokenSource.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,8 +33,8 @@ int main(int argc, char** argv) {
   }
   try {
     const auto scene = systole::config::loadScene(argv[1]);
-    const char* env = std::getenv("SYSTOLE_TOKEN");
-    systole::daemon::Coupler coupler(scene, env && *env ? env : makeToken());
+    const std::string token = systole::transport::runTokenFromEnvironment();
+    systole::daemon::Coupler coupler(scene, token.empty() ? makeToken() : token);
     const int code = coupler.run();
     systole::transport::MpiEngine::shutdown(code); // mpi-port only; bounded
     return code;

@@ -92,6 +92,13 @@ std::size_t CouplingRun::start(Supervisor& supervisor, const ParticipantCommand&
   std::error_code ec;
   const auto dir = std::filesystem::absolute(overridden && *overridden ? overridden : scene_.output.dir, ec);
   environment.push_back({"SYSTOLE_OUTPUT_DIR", dir.lexically_normal().string()});
+  // The token goes as a file: the remote command line, `env K=V` included, shows in `ps`.
+  if (!tokenFile_) tokenFile_.emplace((dir / ".systole" / "token").lexically_normal().string(), token_);
+  for (auto& [key, value] : environment)
+    if (key == "SYSTOLE_TOKEN") {
+      key = "SYSTOLE_TOKEN_FILE";
+      value = tokenFile_->path();
+    }
   const CommandLine line = placeOnHost(*command.remote, command.executable, command.args, environment);
   return supervisor.start(command.name, line.executable, line.args, environment);
 }

@@ -7,6 +7,7 @@
 #include "ProgressDisplay.hpp"
 #include "RunSummary.hpp"
 #include "Supervisor.hpp"
+#include "TokenFile.hpp"
 
 #include <chrono>
 #include <optional>
@@ -57,6 +58,7 @@ private:
   ProgressDisplay display_;
   RunSummary summary_;
   std::string token_;
+  std::optional<TokenFile> tokenFile_; ///< written for the first process placed on another host
 
   Clock::time_point start_;
   std::optional<std::size_t> coupler_;

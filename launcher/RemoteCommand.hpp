@@ -1,8 +1,9 @@
 #pragma once
 // Starting a process on another host: the scene's `remote-command:` template (ssh-style, e.g.
 // "ssh {host} {command}" or "ip netns exec {host} {command}") filled in for one process. The
-// environment the process needs (coupler address, run token, run directory) travels on the
-// command line as `env K=V ...`, since ssh does not forward the launcher's environment.
+// environment the process needs (coupler address, run directory, where the run token is) travels
+// on the command line as `env K=V ...`, since ssh does not forward the launcher's environment;
+// the token itself never does (CouplingRun passes SYSTOLE_TOKEN_FILE, see TokenFile).
 #include "ChildProcess.hpp"
 #include "ExecutableResolver.hpp"
 

@@ -1,6 +1,7 @@
 #include "CouplerAddress.hpp"
 
 #include "common/Error.hpp"
+#include "common/transport/RunTokenSource.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -21,7 +22,7 @@ std::string runDirectory(const config::Scene& scene) {
 }
 
 CouplerAddress findCoupler(const config::Scene& scene) {
-  CouplerAddress found{env("SYSTOLE_COUPLER"), env("SYSTOLE_TOKEN")};
+  CouplerAddress found{env("SYSTOLE_COUPLER"), transport::runTokenFromEnvironment()};
   if (!found.address.empty()) return found;
   const std::string path = runDirectory(scene) + "/.systole/coupler";
   const auto deadline = std::chrono::steady_clock::now() +

@@ -10,7 +10,8 @@ struct CouplerAddress {
   std::string token;
 };
 
-/// $SYSTOLE_COUPLER / $SYSTOLE_TOKEN when set; else the coupler's address file in the output dir,
+/// $SYSTOLE_COUPLER and the run token ($SYSTOLE_TOKEN or $SYSTOLE_TOKEN_FILE, see
+/// transport::runTokenFromEnvironment) when set; else the coupler's address file in the output dir,
 /// waited for up to coupler.connect-timeout. Throws PeerError naming the file on expiry.
 CouplerAddress findCoupler(const config::Scene& scene);
 /// The run directory the coupler writes into: $SYSTOLE_OUTPUT_DIR, else the scene's output.dir.

@@ -168,7 +168,7 @@ public:
                                            scene_.coupler.connectTimeout, connectGroup(),
                                            run + "/.systole/mpi-connect.lock", &connectLock);
     } else {
-      io_.emplace();
+      io_.emplace(inbox_);
       channel_ = transport::connectTcp(io_->context(), where.address, inbox_, options,
                                        scene_.coupler.connectTimeout);
     }

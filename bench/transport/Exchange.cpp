@@ -108,10 +108,10 @@ Timing timeTcp(std::size_t vertices, int repeat) {
     server.join();
     t.raw = median(times);
   }
-  { // the coupling channel: frames, encode/decode, its own I/O threads (one per end, as in two processes)
+  { // the coupling channel: frames, encode/decode, an IoThread per end (as in two processes)
     transport::ChannelOptions options;
-    transport::IoThread couplerIo, participantIo;
     transport::Inbox couplerInbox, participantInbox;
+    transport::IoThread couplerIo(couplerInbox), participantIo(participantInbox);
     transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
     auto channel = transport::connectTcp(participantIo.context(), listener.address(), participantInbox,
                                          options, 10);
@@ -130,8 +130,8 @@ Timing timeTcp(std::size_t vertices, int repeat) {
 double timeTwoRanks(std::size_t vertices, int repeat, bool gather) {
   const std::size_t half[2] = {vertices / 2, vertices - vertices / 2};
   transport::ChannelOptions options;
-  transport::IoThread couplerIo, io0, io1;
   transport::Inbox couplerInbox, inbox0, inbox1;
+  transport::IoThread couplerIo(couplerInbox), io0(inbox0), io1(inbox1);
   transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
   auto c0 = transport::connectTcp(io0.context(), listener.address(), inbox0, options, 10);
   std::shared_ptr<transport::TcpChannel> c1;

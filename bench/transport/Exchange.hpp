@@ -17,7 +17,7 @@ struct Timing {
 Timing timeTcp(std::size_t vertices, int repeat);
 
 /// A participant on 2 ranks, `vertices` split in halves, over TCP loopback (each rank and the
-/// coupler end on their own threads and I/O threads). `gather`: rank 1 sends its half to rank 0
+/// coupler end on their own threads and IoThreads). `gather`: rank 1 sends its half to rank 0
 /// over a plain socket, rank 0 exchanges the whole with the coupler and sends rank 1's half of
 /// the answer back ("rank 0 gathers"); else each rank exchanges its half on its own channel and
 /// the coupler end joins and cuts the halves as ParticipantHub does ("each rank talks").

@@ -2,7 +2,7 @@
 //   systole-bench-transport [--csv FILE] [--max VERTICES]
 // Rows (CSV columns transport,vertices,raw_s,coupler_s,ratio):
 //   tcp, mpi-port   one exchange (Advance of n x 3 doubles out, Step of the same back, protocol
-//                   encode/decode and the channel's I/O thread included) against the raw ping-pong
+//                   encode/decode and the channel's IoThread included) against the raw ping-pong
 //                   of the same bytes in the same run (plain socket / plain MPI_Send). Median.
 //   2ranks-gather-tcp, 2ranks-each-tcp   a participant on 2 ranks (halves of n) over TCP: rank 0
 //                   gathers and talks alone, or each rank talks (what ParticipantHub does);

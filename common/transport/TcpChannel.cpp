@@ -68,6 +68,11 @@ void TcpChannel::send(protocol::Frame&& frame) {
     self->writeQueue_.push_back(std::move(*out));
     self->writeNext();
   });
+  writeNow();
+}
+
+void TcpChannel::writeNow() {
+  if (EventPump* pump = inbox_.pump()) pump->runReady();
 }
 
 void TcpChannel::close() {
@@ -76,6 +81,7 @@ void TcpChannel::close() {
     self->closing_ = true;
     if (!self->writing_) self->shutdown();
   });
+  writeNow();
 }
 
 void TcpChannel::readMore() {
@@ -207,6 +213,7 @@ void TcpListener::stop() {
     acceptor_.close(ignored);
     done.set_value();
   });
+  if (EventPump* pump = inbox_.pump()) pump->runReady(); // else the next tick closes it
   if (finished.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
     boost::system::error_code ignored;
     acceptor_.close(ignored);

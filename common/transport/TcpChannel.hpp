@@ -1,6 +1,8 @@
 #pragma once
-// A Channel over a TCP socket (Boost.Asio). All socket work runs on the IoThread; the public
-// methods only post to it. Lifetime: shared_ptr, kept alive by its pending handlers.
+// A Channel over a TCP socket (Boost.Asio). All socket work runs in the IoThread's handlers (on
+// whichever thread has its turn, see IoThread); the public methods post to it, then run
+// what they posted themselves when no other thread is running the handlers. Lifetime:
+// shared_ptr, kept alive by its pending handlers.
 #include "Channel.hpp"
 #include "Inbox.hpp"
 #include "Listener.hpp"
@@ -25,6 +27,9 @@ public:
   void close() override;
 
 private:
+  /// Runs the posted send or close on the calling thread if no other thread runs the handlers
+  /// (see IoThread), sparing a wake-up.
+  void writeNow();
   void readMore();
   void onRead(const boost::system::error_code& ec, std::size_t n);
   void writeNext();

@@ -53,8 +53,9 @@ struct CouplerSettings {
   std::string host;
   /// How the launcher starts a process on another host (`remote-command:`), split into words
   /// (no shell): `{host}` is replaced in any word; the word `{command}` becomes
-  /// `env SYSTOLE_...=... SOLVER ARGS...`, so the run's address and token reach the process even
-  /// through ssh, which does not forward the environment. A participant may override it.
+  /// `env SYSTOLE_...=... SOLVER ARGS...`, so the run's address and token file (the token itself
+  /// stays off command lines) reach the process even through ssh, which does not forward the
+  /// environment. A participant may override it.
   std::string remoteCommand = "ssh {host} {command}";
 };
 

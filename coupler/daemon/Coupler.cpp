@@ -106,8 +106,8 @@ int Coupler::run() {
   const std::string outDir = outputDirectory(scene_);
   fs::create_directories(outDir + "/.systole");
 
-  transport::IoThread io;
-  transport::Inbox inbox;
+  transport::Inbox inbox; // before the IoThread, which delivers into it until it is gone
+  std::optional<transport::IoThread> tcpIo; // tcp only
   transport::ChannelOptions options;
   options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
   options.heartbeat = scene_.coupler.heartbeat;
@@ -126,7 +126,8 @@ int Coupler::run() {
     }
     listenerPtr = std::make_unique<transport::MpiPortListener>(inbox, options, ranks);
   } else {
-    listenerPtr = std::make_unique<transport::TcpListener>(io.context(), scene_.coupler.listen,
+    tcpIo.emplace(inbox);
+    listenerPtr = std::make_unique<transport::TcpListener>(tcpIo->context(), scene_.coupler.listen,
                                                            inbox, options);
   }
   transport::Listener& listener = *listenerPtr;

@@ -9,8 +9,9 @@ namespace systole::daemon {
 
 class Coupler {
 public:
-  /// `token`: the run token participants must present (the launcher passes $SYSTOLE_TOKEN; a
-  /// coupler started by hand makes one up and writes it to the address file).
+  /// `token`: the run token participants must present (the launcher passes $SYSTOLE_TOKEN, or
+  /// $SYSTOLE_TOKEN_FILE on another host; a coupler started by hand makes one up and writes it
+  /// to the address file).
   Coupler(const config::Scene& scene, std::string token);
   int run();
 

@@ -1,5 +1,6 @@
 #include "ParticipantHub.hpp"
 
+#include "Coupler.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 
@@ -168,7 +169,10 @@ void ParticipantHub::handshake(const std::shared_ptr<transport::Channel>& channe
     rejected();
     return;
   }
-  if (hello.token != token_) return refuse(channel, "wrong run token for participant '" + hello.participant + "'");
+  if (hello.token != token_)
+    return refuse(channel, "wrong run token for participant '" + hello.participant + "' (a process of " +
+                               "this run presents the token `systole run` gives it, or the one in " +
+                               addressFilePath(scene_) + ")");
   if (hello.scene != scene_.name)
     return refuse(channel, "participant '" + hello.participant + "' was started with scene '" +
                                hello.scene + "', this coupler runs '" + scene_.name + "'");

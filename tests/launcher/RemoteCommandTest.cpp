@@ -1,6 +1,6 @@
 // Processes placed on hosts: the remote-command template filled in, and a whole run through a
-// fake "ssh" that, like ssh, drops the launcher's environment, so the run's address, token and
-// run directory can only arrive on the command line.
+// fake "ssh" that, like ssh, drops the launcher's environment, so the run's address, run directory
+// and token file can only arrive on the command line (the token itself never does: `ps` shows it).
 #include "Launcher.hpp"
 #include "RemoteCommand.hpp"
 #include "TestSupport.hpp"
@@ -54,11 +54,13 @@ TEST_CASE("Launcher starts the coupler and participants on their hosts through t
   scene.coupler.remoteCommand = "fake-ssh.sh {host} {command}";
   scene.output.dir = dir.file("out");
   writeScript(dir.file("coupler.sh"), "echo '@systole listening tcp://10.1.2.3:4567'\n"
-                                      "echo \"coupler dir=$SYSTOLE_OUTPUT_DIR token=${#SYSTOLE_TOKEN}\" >&2\nsleep 0.5\n");
+                                      "t=${SYSTOLE_TOKEN:-$(cat \"$SYSTOLE_TOKEN_FILE\")}\n"
+                                      "echo \"coupler dir=$SYSTOLE_OUTPUT_DIR token=${#t}\" >&2\nsleep 0.5\n");
   for (const std::string name : {"Fluid", "Solid"}) {
     writeScript(dir.file(name + ".sh"),
                 "for a in \"$@\"; do [ \"$a\" = --check ] && exit 0; done\n"
-                "echo \"got $SYSTOLE_COUPLER $SYSTOLE_PARTICIPANT ${#SYSTOLE_TOKEN} $SYSTOLE_OUTPUT_DIR\"\n");
+                "t=${SYSTOLE_TOKEN:-$(cat \"$SYSTOLE_TOKEN_FILE\")}\n"
+                "echo \"got $SYSTOLE_COUPLER $SYSTOLE_PARTICIPANT ${#t} $SYSTOLE_OUTPUT_DIR\"\n");
     config::ParticipantSettings p;
     p.name = name;
     p.solver = name + ".sh";
@@ -83,7 +85,9 @@ TEST_CASE("Launcher starts the coupler and participants on their hosts through t
   std::ifstream log(dir.file("remote.log"));
   std::stringstream placed;
   placed << log.rdbuf();
-  CHECK_THAT(placed.str(), Catch::Contains("on box-c: env SYSTOLE_TOKEN=") && Catch::Contains(dir.file("coupler.sh")));
+  CHECK_THAT(placed.str(), Catch::Contains("on box-c: env SYSTOLE_TOKEN_FILE=" + outDir + "/.systole/token") &&
+                               Catch::Contains(dir.file("coupler.sh")));
+  CHECK_THAT(placed.str(), !Catch::Contains("SYSTOLE_TOKEN="));
   CHECK_THAT(placed.str(), Catch::Contains("on box-f: env SYSTOLE_COUPLER=tcp://10.1.2.3:4567"));
   CHECK_THAT(placed.str(), !Catch::Contains("on box-s") && !Catch::Contains("Solid.sh"));
 }

@@ -19,7 +19,7 @@
 //   p.finalize();
 //
 // Finding the coupler: $SYSTOLE_COUPLER (e.g. tcp://127.0.0.1:40123) and $SYSTOLE_TOKEN when set
-// (the launcher sets both), else the address file the coupler writes into the scene's output dir
+// (the launcher sets both; on another host $SYSTOLE_TOKEN_FILE, a 0600 file, instead), else the address file the coupler writes into the scene's output dir
 // (<output.dir>/.systole/coupler), waited for up to coupler.connect-timeout.
 //
 // Buffer layouts: coordinates are interleaved x0 y0 z0 x1 y1 z1 ... (meshes are 3D; 1D and 2D

@@ -1,0 +1,148 @@
+// TCP channels and the thread that runs their handlers: frames arrive whole and in order when the
+// waiting thread runs the handlers itself; heartbeats and the watchdog go on while nobody waits;
+// a silent or closed peer is reported; an event from another thread ends a wait at once.
+#include "common/protocol/Messages.hpp"
+#include "common/transport/Address.hpp"
+#include "common/transport/IoThread.hpp"
+#include "common/transport/TcpChannel.hpp"
+
+#include <boost/asio/connect.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+using namespace systole;
+using namespace systole::transport;
+using namespace std::chrono_literals;
+using Kind = Event::Kind;
+
+namespace {
+Inbox::Clock::time_point in(std::chrono::milliseconds ms) { return Inbox::Clock::now() + ms; }
+
+/// Two ends in this process, each with its own Inbox and IoThread as in two processes.
+struct Link {
+  explicit Link(ChannelOptions options = {})
+      : listenerIo(listenerInbox), connectorIo(connectorInbox),
+        listener(listenerIo.context(), "tcp://127.0.0.1:0", listenerInbox, options) {
+    connector = connectTcp(connectorIo.context(), listener.address(), connectorInbox, options, 5);
+    auto connected = listenerInbox.pop(in(5000ms));
+    REQUIRE(connected);
+    REQUIRE(connected->kind == Kind::Connected);
+    accepted = connected->channel;
+  }
+  ~Link() { // else the IoThreads wait their 2 s for the channels to flush
+    connector->close();
+    accepted->close();
+  }
+  Inbox listenerInbox, connectorInbox;
+  IoThread listenerIo, connectorIo;
+  TcpListener listener;
+  std::shared_ptr<Channel> connector, accepted;
+};
+
+protocol::Frame numbered(std::uint8_t k, std::size_t bytes) {
+  return protocol::Frame{protocol::MessageType::Advance, std::vector<std::uint8_t>(bytes, k)};
+}
+} // namespace
+
+TEST_CASE("tcp: request and answer frames arrive whole and in order, small and large", "[tcp]") {
+  Link link;
+  for (std::size_t bytes : {std::size_t(0), std::size_t(10), std::size_t(3 << 20)}) {
+    for (std::uint8_t k = 0; k < 20; ++k) {
+      link.connector->send(numbered(k, bytes));
+      auto request = link.listenerInbox.pop(in(5000ms));
+      REQUIRE(request);
+      REQUIRE(request->kind == Kind::Frame);
+      CHECK(request->frame.payload == std::vector<std::uint8_t>(bytes, k));
+      link.accepted->send(numbered(static_cast<std::uint8_t>(k + 1), bytes));
+      auto answer = link.connectorInbox.pop(in(5000ms));
+      REQUIRE(answer);
+      REQUIRE(answer->kind == Kind::Frame);
+      CHECK(answer->frame.payload == std::vector<std::uint8_t>(bytes, k + 1));
+    }
+  }
+  // A burst, sent before the other side reads any: same order out.
+  for (std::uint8_t k = 0; k < 10; ++k) link.connector->send(numbered(k, std::size_t(1) << (k * 2)));
+  for (std::uint8_t k = 0; k < 10; ++k) {
+    auto frame = link.listenerInbox.pop(in(5000ms));
+    REQUIRE(frame);
+    REQUIRE(frame->kind == Kind::Frame);
+    CHECK(frame->frame.payload == std::vector<std::uint8_t>(std::size_t(1) << (k * 2), k));
+  }
+}
+
+TEST_CASE("tcp: a frame sent with no wait after it leaves at once (the sending thread writes it)",
+          "[tcp]") {
+  Link link;
+  auto sent = Inbox::Clock::now();
+  link.connector->send(numbered(7, 100)); // this side never waits on its inbox
+  auto frame = link.listenerInbox.pop(in(2000ms));
+  REQUIRE(frame);
+  CHECK(frame->kind == Kind::Frame);
+  CHECK(Inbox::Clock::now() - sent < 200ms);
+}
+
+TEST_CASE("tcp: heartbeats keep an idle link alive while neither side waits", "[tcp]") {
+  ChannelOptions options;
+  options.heartbeat = 0.05;
+  options.peerTimeout = 0.4;
+  Link link(options);
+  std::this_thread::sleep_for(1500ms); // both "solvers" compute: nobody pops for 3 peer-timeouts
+  for (Inbox* inbox : {&link.listenerInbox, &link.connectorInbox}) {
+    auto event = inbox->pop(in(100ms));
+    CHECK_FALSE(event); // no Failed: the heartbeats flowed and were read meanwhile
+  }
+  link.connector->send(numbered(1, 10));
+  auto frame = link.listenerInbox.pop(in(2000ms));
+  REQUIRE(frame);
+  CHECK(frame->kind == Kind::Frame);
+}
+
+TEST_CASE("tcp: a peer that stops sending is reported within peer-timeout", "[tcp]") {
+  ChannelOptions options;
+  options.heartbeat = 0.05;
+  options.peerTimeout = 0.5;
+  Inbox inbox;
+  IoThread io(inbox);
+  TcpListener listener(io.context(), "tcp://127.0.0.1:0", inbox, options);
+  // A raw socket: connected, but never a byte (a frozen process).
+  boost::asio::io_context rawIo;
+  boost::asio::ip::tcp::socket silent(rawIo);
+  const auto address = TcpAddress::parse(listener.address());
+  silent.connect({boost::asio::ip::make_address(address.host), address.port});
+  const auto start = Inbox::Clock::now();
+  auto connected = inbox.pop(in(5000ms));
+  REQUIRE(connected);
+  REQUIRE(connected->kind == Kind::Connected);
+  auto lost = inbox.pop(in(5000ms));
+  const double after = std::chrono::duration<double>(Inbox::Clock::now() - start).count();
+  REQUIRE(lost);
+  CHECK(lost->kind == Kind::Failed);
+  CHECK_THAT(lost->message, Catch::Contains("no data or heartbeat"));
+  CHECK(after >= options.peerTimeout);
+  CHECK(after < options.peerTimeout + 1.0);
+}
+
+TEST_CASE("tcp: a peer that closes is reported as Closed", "[tcp]") {
+  Link link;
+  link.connector->close();
+  auto event = link.listenerInbox.pop(in(5000ms));
+  REQUIRE(event);
+  CHECK(event->kind == Kind::Closed);
+}
+
+TEST_CASE("an event pushed by another thread ends a wait that runs the handlers", "[tcp]") {
+  Inbox inbox;
+  IoThread io(inbox);
+  std::thread other([&] {
+    std::this_thread::sleep_for(100ms);
+    inbox.push(Event{Kind::Failed, 42, {}, "from elsewhere", nullptr});
+  });
+  const auto start = Inbox::Clock::now();
+  auto event = inbox.pop(in(10000ms));
+  other.join();
+  REQUIRE(event);
+  CHECK(event->id == 42);
+  CHECK(Inbox::Clock::now() - start < 5000ms);
+}
