@@ -1,17 +1,28 @@
-// systole-bench-fluid: systole's implicit navier-stokes (Taylor–Hood, BDF2, Newton, PETSc
-// field-split + hypre) against OpenFOAM's pimpleFoam (PIMPLE, backward Euler = BDF2, GAMG) on the
-// same tetrahedral pipe mesh (gmsh, converted by gmshToFoam), the same Δt, viscosity, boundary
-// conditions and linear tolerance. Prints time per step and peak memory side by side and writes
-// the CSV given by --csv (case,ours_s,peer_s,ratio,ours_mib,peer_mib).
+// systole-bench-fluid: systole's implicit navier-stokes against OpenFOAM's pimpleFoam (PIMPLE,
+// backward Euler = BDF2, GAMG) on the same tetrahedral pipe mesh (gmsh, converted by gmshToFoam),
+// the same Δt, viscosity, boundary conditions and linear tolerance, with both of our elements:
+//   pipe-hH        Taylor–Hood P2–P1, BDF2, Newton, PETSc field-split + hypre
+//   pipe-hH-p1p1   stabilized P1–P1 (SUPG/PSPG/grad-div), BDF2, semi-implicit (one linear solve
+//                  per step), GMRES + ILU(0)
+// Prints time per step and peak memory side by side and writes the CSV given by --csv
+// (case,ours_s,peer_s,ratio,ours_mib,peer_mib); pimpleFoam runs once per mesh, its figures are on
+// both rows.
 //
 //   scripts/bench fluid            (installs the Debian package openfoam when missing)
-//   systole-bench-fluid --csv F [--linear fieldsplit|direct]   (our linear solver; default fieldsplit)
+//   systole-bench-fluid --csv F [--linear fieldsplit|direct]   (Taylor–Hood's linear solver;
+//                                                               default fieldsplit)
+//                       [--linear-p1 ilu|fieldsplit|direct]    (P1–P1's; default ilu)
 //                       [--petsc "OPTIONS"]   (PETSc options added to ours, e.g. -ksp_monitor)
+//                       [--element p1p1|taylor-hood]           (only that one; default both)
+//                       [--steps N]           (time steps of both codes; default 10)
+//                       [--ours-only]         (skip OpenFOAM: our figures alone, for profiling)
 //
 // Time per step: CPU seconds on both sides (pimpleFoam's ExecutionTime is its CPU time; ours is
 // this process's CPU time around each step), first step excluded.
-// Peak memory: ours is this process's maximum resident set after our runs (before any OpenFOAM
-// process starts; it includes gmsh and PETSc), the peer's is pimpleFoam's, from wait4().
+// Peak memory: ours is this process's maximum resident set after each of our runs (it includes
+// gmsh and PETSc; OpenFOAM runs in child processes and does not count), the peer's is
+// pimpleFoam's, from wait4(). A high-water mark only rises, so our runs go from the smallest
+// system to the largest (P1–P1 first); a row whose run did not raise it is marked "≤".
 // The two methods are not the same discretization: Taylor–Hood P2–P1 has ~10× the unknowns of the
 // cell-centred finite volumes on the same tetrahedra (and is far more accurate per cell).
 #include "OpenFoamCase.hpp"
@@ -24,6 +35,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <cstdlib>
@@ -46,6 +58,21 @@ struct Result {
   double oursSeconds = 0, peerSeconds = 0, oursMib = 0, peerMib = 0;
   int unknowns = 0, cells = 0;
   int nonlinear = 0, krylov = 0; // summed over the timed steps
+  bool memoryBound = false;      // the high-water mark did not rise: oursMib is an upper bound
+};
+
+// One mesh of the bench with OpenFOAM's figures on it.
+struct PipeMesh {
+  std::string name;
+  FluidMesh mesh;
+  double peerSeconds = 0, peerMib = 0;
+};
+
+struct Discretization {
+  std::string suffix;
+  FlowElement element;
+  Linearization linearization;
+  LinearSolverKind linear;
 };
 
 // Pipe R = 0.5, L = 2 along z; writes `msh` (format 2.2 for gmshToFoam) and returns the mesh.
@@ -117,22 +144,32 @@ double peerSecondsPerStep(const std::string& log) {
   return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
 }
 
-Result runCase(const std::string& name, double size, const PipeCase& pipe, const std::string& root,
-               LinearSolverKind linearKind, const std::string& petscOptions) {
+// Runs pimpleFoam on `mesh` (written to dir/pipe.msh); fills the peer's figures.
+void runOpenFoam(PipeMesh& pipeMesh, const PipeCase& pipe, const std::string& dir) {
+  writeOpenFoamCase(dir, pipe);
+  if (runPeer(dir, "gmshToFoam pipe.msh > log.gmshToFoam 2>&1", nullptr) != 0)
+    throw Error("gmshToFoam failed; see " + dir + "/log.gmshToFoam");
+  if (runPeer(dir, "exec pimpleFoam > log.pimpleFoam 2>&1", &pipeMesh.peerMib) != 0)
+    throw Error("pimpleFoam failed; see " + dir + "/log.pimpleFoam");
+  pipeMesh.peerSeconds = peerSecondsPerStep(dir + "/log.pimpleFoam");
+}
+
+Result runOurs(const PipeMesh& pipeMesh, const Discretization& method, const PipeCase& pipe,
+               const std::string& petscOptions) {
   Result result;
-  result.name = name;
-  const std::string dir = root + "/" + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  FluidMesh mesh = pipeMesh(size, dir + "/pipe.msh");
-  result.cells = mesh.cellCount();
+  result.name = pipeMesh.name + method.suffix;
+  result.cells = pipeMesh.mesh.cellCount();
+  result.peerSeconds = pipeMesh.peerSeconds;
+  result.peerMib = pipeMesh.peerMib;
 
   NavierStokesSettings settings;
   settings.scheme = TimeScheme::Bdf2;
+  settings.element = method.element;
+  settings.linearization = method.linearization;
   settings.density = 1.0;
   settings.viscosity = pipe.kinematicViscosity;
   settings.nonlinearTolerance = 1e-6;
-  settings.linear.kind = linearKind;
+  settings.linear.kind = method.linear;
   settings.linear.relativeTolerance = 1e-6;
   settings.linear.extraOptions = petscOptions;
   BoundaryCondition inlet;
@@ -146,49 +183,65 @@ Result runCase(const std::string& name, double size, const PipeCase& pipe, const
   outlet.group = "outlet";
   outlet.kind = BoundaryCondition::Kind::TractionFree;
   settings.boundaries = {inlet, wall, outlet};
+  const double before = maxRssMib(RUSAGE_SELF);
   {
-    NavierStokesSolver solver(std::move(mesh), settings);
+    NavierStokesSolver solver(pipeMesh.mesh, settings);
     result.unknowns = solver.unknownCount();
     double total = 0;
     for (int n = 0; n < pipe.steps; ++n) {
-      const double before = cpuSeconds();
+      const double start = cpuSeconds();
       const StepReport report = solver.step(pipe.dt);
       if (n == 0) continue; // first step excluded, as for the peer
-      total += cpuSeconds() - before;
+      total += cpuSeconds() - start;
       result.nonlinear += report.nonlinearIterations;
       result.krylov += report.linearIterations;
     }
     result.oursSeconds = total / (pipe.steps - 1);
   }
   result.oursMib = maxRssMib(RUSAGE_SELF);
-
-  writeOpenFoamCase(dir, pipe);
-  if (runPeer(dir, "gmshToFoam pipe.msh > log.gmshToFoam 2>&1", nullptr) != 0)
-    throw Error("gmshToFoam failed; see " + dir + "/log.gmshToFoam");
-  if (runPeer(dir, "exec pimpleFoam > log.pimpleFoam 2>&1", &result.peerMib) != 0)
-    throw Error("pimpleFoam failed; see " + dir + "/log.pimpleFoam");
-  result.peerSeconds = peerSecondsPerStep(dir + "/log.pimpleFoam");
+  result.memoryBound = result.oursMib <= before;
   return result;
+}
+
+LinearSolverKind linearKind(const std::string& name) {
+  if (name == "direct") return LinearSolverKind::Direct;
+  if (name == "ilu") return LinearSolverKind::Ilu;
+  return LinearSolverKind::FieldSplit;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
   std::string csv = "out/bench/fluid.csv";
-  // Our linear solver: fieldsplit (FGMRES + Schur/hypre, the 3D default) or direct (MUMPS).
-  LinearSolverKind linearKind = LinearSolverKind::FieldSplit;
+  std::string linear = "fieldsplit", linearP1 = "ilu";
+  std::string only;         // one element's rows only
+  int steps = 10;
+  bool oursOnly = false;
   std::string petscOptions; // appended to our solver's defaults (e.g. to try preconditioners)
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--csv" && i + 1 < argc) csv = argv[++i];
-    else if (std::string(argv[i]) == "--petsc" && i + 1 < argc) petscOptions = argv[++i];
-    else if (std::string(argv[i]) == "--linear" && i + 1 < argc) {
-      const std::string kind = argv[++i];
-      if (kind != "fieldsplit" && kind != "direct") {
-        std::fprintf(stderr, "systole-bench-fluid: --linear must be fieldsplit or direct\n");
-        return 2;
-      }
-      linearKind = kind == "direct" ? LinearSolverKind::Direct : LinearSolverKind::FieldSplit;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--csv" && i + 1 < argc) csv = argv[++i];
+    else if (arg == "--petsc" && i + 1 < argc) petscOptions = argv[++i];
+    else if (arg == "--linear" && i + 1 < argc) linear = argv[++i];
+    else if (arg == "--linear-p1" && i + 1 < argc) linearP1 = argv[++i];
+    else if (arg == "--element" && i + 1 < argc) only = argv[++i];
+    else if (arg == "--steps" && i + 1 < argc) steps = std::max(2, std::atoi(argv[++i]));
+    else if (arg == "--ours-only") oursOnly = true;
+    else {
+      std::fprintf(stderr, "systole-bench-fluid: unknown argument '%s' (--csv F, --linear "
+                           "fieldsplit|direct, --linear-p1 ilu|fieldsplit|direct, --element "
+                           "p1p1|taylor-hood, --steps N, --ours-only, --petsc OPTIONS)\n",
+                   arg.c_str());
+      return 2;
     }
+  }
+  if ((linear != "fieldsplit" && linear != "direct") ||
+      (linearP1 != "ilu" && linearP1 != "fieldsplit" && linearP1 != "direct") ||
+      (!only.empty() && only != "p1p1" && only != "taylor-hood")) {
+    std::fprintf(stderr, "systole-bench-fluid: --linear must be fieldsplit or direct, --linear-p1 "
+                         "ilu, fieldsplit or direct, --element p1p1 or taylor-hood\n");
+    return 2;
+  }
   try {
     if (std::system("command -v pimpleFoam > /dev/null 2>&1") != 0) {
       std::cout << "installing the Debian package openfoam (pimpleFoam) ...\n";
@@ -198,25 +251,39 @@ int main(int argc, char** argv) {
     const std::string root = std::filesystem::path(csv).parent_path().string() + "/fluid";
     PipeCase pipe;
     pipe.tolerance = 1e-6;
-    // Memory is a process high-water mark: the cases run smallest first, so each figure is that
-    // case's (the larger mesh needs more than every smaller one).
-    std::vector<Result> results;
+    pipe.steps = steps;
+    std::vector<PipeMesh> meshes;
     for (const auto& [name, size] : std::vector<std::pair<std::string, double>>{
-             {"pipe-h0.2", 0.2}, {"pipe-h0.12", 0.12}})
-      results.push_back(runCase(name, size, pipe, root, linearKind, petscOptions));
+             {"pipe-h0.2", 0.2}, {"pipe-h0.12", 0.12}}) {
+      const std::string dir = root + "/" + name;
+      std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+      meshes.push_back({name, pipeMesh(size, dir + "/pipe.msh")});
+      if (!oursOnly) runOpenFoam(meshes.back(), pipe, dir);
+    }
+    // Smallest system first (see the memory note at the top).
+    const std::vector<Discretization> methods{
+        {"-p1p1", FlowElement::StabilizedP1, Linearization::SemiImplicit, linearKind(linearP1)},
+        {"", FlowElement::TaylorHood, Linearization::Newton, linearKind(linear)}};
+    std::vector<Result> results;
+    for (const auto& method : methods)
+      if (only.empty() || (only == "p1p1") == (method.element == FlowElement::StabilizedP1))
+        for (const auto& mesh : meshes) results.push_back(runOurs(mesh, method, pipe, petscOptions));
     std::ofstream out(csv);
     out << "case,ours_s,peer_s,ratio,ours_mib,peer_mib\n";
-    std::printf("%-12s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
+    std::printf("%-16s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
                 "ours s/step", "peer s/step", "ratio", "ours MiB", "peer MiB");
     for (const auto& r : results) {
       out << r.name << "," << r.oursSeconds << "," << r.peerSeconds << ","
           << r.oursSeconds / r.peerSeconds << "," << r.oursMib << "," << r.peerMib << "\n";
-      std::printf("%-12s %8d %10d %12.4f %12.4f %8.2f %10.1f %10.1f\n", r.name.c_str(), r.cells,
-                  r.unknowns, r.oursSeconds, r.peerSeconds, r.oursSeconds / r.peerSeconds,
-                  r.oursMib, r.peerMib);
+      char memory[32];
+      std::snprintf(memory, sizeof memory, "%s%.1f", r.memoryBound ? "<=" : "", r.oursMib);
+      std::printf("%-16s %8d %10d %12.4f %12.4f %8.2f %10s %10.1f\n", r.name.c_str(), r.cells,
+                  r.unknowns, r.oursSeconds, r.peerSeconds, r.oursSeconds / r.peerSeconds, memory,
+                  r.peerMib);
     }
     for (const auto& r : results)
-      std::printf("%s: ours %.2f Newton iterations and %.1f Krylov iterations per step\n",
+      std::printf("%s: ours %.2f nonlinear iterations and %.1f Krylov iterations per step\n",
                   r.name.c_str(), double(r.nonlinear) / (pipe.steps - 1),
                   double(r.krylov) / (pipe.steps - 1));
     std::printf("wrote %s\n", csv.c_str());

@@ -1,5 +1,5 @@
-# Models navier-stokes and stokes: implicit incompressible ALE Navier–Stokes with Taylor–Hood
-# elements on gmsh meshes, mesh motion, and the PETSc linear solves.
+# Models navier-stokes and stokes: implicit incompressible ALE Navier–Stokes with Taylor–Hood or
+# stabilized P1–P1 elements on gmsh meshes, mesh motion, and the PETSc linear solves.
 file(GLOB fluid_ns_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(systole_fluid_ns STATIC ${fluid_ns_sources})
 target_link_libraries(systole_fluid_ns PUBLIC systole_fem systole_common Eigen3::Eigen gmsh::gmsh

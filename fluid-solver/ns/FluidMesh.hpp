@@ -3,7 +3,7 @@
 // boundary facets of every named physical group. Read from a gmsh .msh file (format 4; gmsh's own
 // reader parses it) or taken from the gmsh model currently in memory (tests build meshes with the
 // gmsh API). Second-order gmsh elements are accepted; only their corner nodes are used, since the
-// Taylor–Hood velocity nodes are generated from the edges (fluid-solver/ns/P2Space.hpp).
+// Taylor–Hood velocity nodes are generated from the edges (fluid-solver/ns/VelocitySpace.hpp).
 #include <Eigen/Dense>
 
 #include <array>

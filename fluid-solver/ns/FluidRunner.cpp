@@ -15,9 +15,13 @@ namespace systole::fluid::ns {
 
 FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(settings) {
   FluidMesh mesh = readGmshFile(settings_.meshPath);
-  // MUMPS is the faster choice on 2D meshes, the field split on 3D ones (bench/fluid).
+  // MUMPS is the faster choice on 2D meshes; on 3D ones the field split for Taylor–Hood and ILU
+  // for the stabilized element (bench/fluid).
+  const bool p1 = settings_.flow.element == FlowElement::StabilizedP1;
   if (!settings_.linearSolverGiven)
-    settings_.flow.linear.kind = mesh.dim == 3 ? LinearSolverKind::FieldSplit : LinearSolverKind::Direct;
+    settings_.flow.linear.kind = mesh.dim == 2 ? LinearSolverKind::Direct
+                                 : p1          ? LinearSolverKind::Ilu
+                                               : LinearSolverKind::FieldSplit;
   solver_ = std::make_unique<NavierStokesSolver>(std::move(mesh), settings_.flow);
   const FluidMesh& reference = solver_->mesh();
   motion_ = std::make_unique<MeshMotion>(reference, settings_.motion);
@@ -108,7 +112,7 @@ std::vector<double> FluidRunner::interfacePressure() const {
 }
 
 std::vector<double> FluidRunner::interfaceTraction() const {
-  // Nodal forces of the P2 residual, the edge nodes' shared equally by their two vertices, over
+  // Nodal forces of the residual, (P2) the edge nodes' shared equally by their two vertices, over
   // the vertex's share of the interface area.
   const auto& space = solver_->space();
   const auto& mesh = solver_->mesh();

@@ -100,18 +100,31 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
   flow.scheme = settings.child("time-scheme").choice({"bdf1", "bdf2"}, "bdf2") == "bdf1"
                     ? TimeScheme::Bdf1
                     : TimeScheme::Bdf2;
-  flow.linearization =
-      settings.child("linearization").choice({"newton", "picard"}, "newton") == "picard"
-          ? Linearization::Picard
-          : Linearization::Newton;
+  const bool p1 =
+      settings.child("element").choice({"taylor-hood", "p1p1"}, "taylor-hood") == "p1p1";
+  flow.element = p1 ? FlowElement::StabilizedP1 : FlowElement::TaylorHood;
+  // The stabilized element is the fast one: it steps semi-implicitly unless told otherwise, and
+  // has no Newton Jacobian (StabilizedP1Kernel.hpp).
+  const std::string linearization = settings.child("linearization").choice(
+      {"newton", "picard", "semi-implicit"}, p1 ? "semi-implicit" : "newton");
+  flow.linearization = linearization == "picard"          ? Linearization::Picard
+                       : linearization == "semi-implicit" ? Linearization::SemiImplicit
+                                                          : Linearization::Newton;
+  if (p1 && flow.linearization == Linearization::Newton)
+    settings.child("linearization").error("newton is not available with element: p1p1; use "
+                                          "semi-implicit (the default) or picard");
   flow.maxNonlinearIterations =
       static_cast<int>(settings.integer("max-nonlinear-iterations", 25, Range::atLeast(1)));
   flow.nonlinearTolerance = settings.number("nonlinear-tolerance", 1e-10, Range::positive());
   result.linearSolverGiven = settings.child("linear-solver").present();
-  flow.linear.kind =
-      settings.child("linear-solver").choice({"direct", "fieldsplit"}, "direct") == "fieldsplit"
-          ? LinearSolverKind::FieldSplit
-          : LinearSolverKind::Direct;
+  const std::string linear =
+      settings.child("linear-solver").choice({"direct", "fieldsplit", "ilu"}, "direct");
+  flow.linear.kind = linear == "fieldsplit" ? LinearSolverKind::FieldSplit
+                     : linear == "ilu"      ? LinearSolverKind::Ilu
+                                            : LinearSolverKind::Direct;
+  if (!p1 && flow.linear.kind == LinearSolverKind::Ilu)
+    settings.child("linear-solver").error("ilu needs element: p1p1 (Taylor-Hood's pressure block "
+                                          "is zero); use fieldsplit or direct");
   flow.linear.relativeTolerance = settings.number("linear-tolerance", 1e-10, Range::positive());
   flow.linear.extraOptions = settings.string("petsc-options", "");
 

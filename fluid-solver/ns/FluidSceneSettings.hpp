@@ -7,10 +7,15 @@
 //     viscosity: 0.004                  # μ [Pa s]
 //     time-step: 1.0e-3                 # [s]; steps are cut to the coupling window
 //     time-scheme: bdf2                 # bdf1 | bdf2
-//     linearization: newton             # newton | picard
-//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre); default:
-//                                       # direct on triangles, fieldsplit on tetrahedra (measured
-//                                       # 2.6x faster on the 4 708-tet bench pipe, bench/fluid)
+//     element: taylor-hood              # taylor-hood (P2–P1, accurate) | p1p1 (stabilized
+//                                       # equal order, fast: NavierStokesSolver.hpp says why)
+//     linearization: newton             # newton | picard | semi-implicit (one linear solve per
+//                                       # step); default newton, semi-implicit for p1p1, which
+//                                       # rejects newton
+//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre) | ilu (GMRES
+//                                       # + ILU(0), p1p1 only); default: direct on triangles; on
+//                                       # tetrahedra fieldsplit (taylor-hood, measured 2.6x faster
+//                                       # on the 4 708-tet bench pipe) or ilu (p1p1, bench/fluid)
 //     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor"
 //     boundaries:                       # one entry per boundary physical group
 //       inlet:  {type: velocity-inlet, profile: parabolic, peak: 0.3,

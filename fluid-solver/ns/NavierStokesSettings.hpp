@@ -13,7 +13,13 @@ namespace systole::fluid::ns {
 
 enum class FlowModel { NavierStokes, Stokes };
 enum class TimeScheme { Steady, Bdf1, Bdf2 };
-enum class Linearization { Newton, Picard };
+/// Newton and Picard iterate each step to the nonlinear tolerance. SemiImplicit solves one linear
+/// system per step, convected by the velocity extrapolated from the previous levels (u^n for
+/// BDF1, (1 + ω) u^n − ω u^(n−1) for BDF2): no nonlinear iteration, the time order is kept.
+enum class Linearization { Newton, Picard, SemiImplicit };
+/// TaylorHood: P2–P1, inf-sup stable (the accurate default). StabilizedP1: equal-order P1–P1
+/// with SUPG/PSPG/grad-div, ~5× fewer unknowns on the same cells (the fast one; StabilizedP1Kernel.hpp).
+enum class FlowElement { TaylorHood, StabilizedP1 };
 
 /// One boundary physical group and its condition.
 struct BoundaryCondition {
@@ -48,6 +54,7 @@ struct NavierStokesSettings {
   FlowModel model = FlowModel::NavierStokes;
   TimeScheme scheme = TimeScheme::Bdf2;
   Linearization linearization = Linearization::Newton;
+  FlowElement element = FlowElement::TaylorHood;
   double density = 1.0;   ///< ρ [kg/m³]
   double viscosity = 1.0; ///< dynamic μ [Pa s]
   std::vector<BoundaryCondition> boundaries;

@@ -1,11 +1,21 @@
 #pragma once
 // Implicit incompressible Navier–Stokes (or Stokes) in ALE form on a moving triangle/tetrahedron
-// mesh with Taylor–Hood P2–P1 elements, BDF1/BDF2 in time (variable step), Newton or Picard.
+// mesh, BDF1/BDF2 in time (variable step), Newton, Picard or semi-implicit (one linear solve per
+// step), with one of two elements (NavierStokesSettings::element), each a kernel run by
+// CellAssembly: Taylor–Hood P2–P1 (TaylorHoodKernel) or stabilized equal-order P1–P1
+// (StabilizedP1Kernel). Everything else — time levels, boundary conditions, forces, checkpoints
+// (FlowState), the linear solves — is shared; only the velocity node layout (VelocitySpace) differs.
 //
-// Why Taylor–Hood: inf-sup stable without stabilization parameters, so nothing has to be tuned per
-// mesh or time step, the discrete velocity is exactly divergence-free against P1, and the
-// velocity converges at third order (L²) — the accuracy the Schäfer–Turek and Turek–Hron forces
-// demand. Its saddle-point system is handled by MUMPS (2D) or a Schur field-split with hypre (3D).
+// Why Taylor–Hood (the default): inf-sup stable without stabilization parameters, so nothing has
+// to be tuned per mesh or time step, the discrete velocity is exactly divergence-free against P1,
+// and the velocity converges at third order (L²) — the accuracy the Schäfer–Turek and Turek–Hron
+// forces demand. Its saddle-point system is handled by MUMPS (2D) or a Schur field-split with
+// hypre (3D).
+// Why P1–P1 as well: on the same tetrahedra it has ~5× fewer unknowns (vertices only: fewer
+// than the cells of a finite-volume code), and with the semi-implicit step its system is linear
+// and, at the small time steps of pulsatile flow, mass-dominated, so GMRES + ILU(0) solves it in
+// ~20 iterations with a factorization kept across steps: the choice for speed (bench/fluid), at
+// second instead of third order.
 //
 // The mesh moves by vertex positions given to step(); edge nodes follow (straight cells). The
 // mesh velocity is the BDF derivative of the node positions with the same coefficients as the
@@ -21,8 +31,7 @@
 #include "common/fem/SparseMatrix.hpp"
 #include "fluid-solver/ns/FluidMesh.hpp"
 #include "fluid-solver/ns/NavierStokesSettings.hpp"
-#include "fluid-solver/ns/P2Space.hpp"
-#include "fluid-solver/ns/TaylorHoodKernel.hpp"
+#include "fluid-solver/ns/VelocitySpace.hpp"
 
 #include <memory>
 #include <optional>
@@ -35,6 +44,8 @@ class LinearSolver;
 
 namespace systole::fluid::ns {
 
+class CellAssembly;
+
 /// Everything needed to repeat a time step exactly (implicit coupling checkpoints).
 struct FlowState {
   double time = 0.0;
@@ -42,7 +53,7 @@ struct FlowState {
   double previousDt = 0.0;            ///< 0 before the first step (BDF2 starts with BDF1)
   Eigen::Matrix3Xd vertices;          ///< mesh at `time`
   Eigen::Matrix3Xd previousVertices;  ///< mesh one step earlier
-  Eigen::Matrix3Xd velocity;          ///< 3 × P2 nodes
+  Eigen::Matrix3Xd velocity;          ///< 3 × velocity nodes (VelocitySpace)
   Eigen::Matrix3Xd previousVelocity;  ///< one step earlier
   Eigen::VectorXd pressure;           ///< per vertex
   std::vector<double> outletFlow;     ///< Q per boundary condition (outflow, last step)
@@ -61,7 +72,7 @@ public:
   ~NavierStokesSolver();
 
   const FluidMesh& mesh() const { return mesh_; } ///< reference (initial) configuration
-  const P2Space& space() const { return space_; }
+  const VelocitySpace& space() const { return space_; }
   const NavierStokesSettings& settings() const { return settings_; }
   const FlowState& state() const { return state_; }
   void setState(const FlowState& state) { state_ = state; }
@@ -79,7 +90,7 @@ public:
   /// residual at the nodes of those groups (consistent with the weak form, so it equals the
   /// volume-integral force evaluation of John & Matthies).
   Eigen::Vector3d force(const std::vector<std::string>& groups) const;
-  /// Force of the fluid on each P2 node of the walls (3 × nodes) [N]; zero before a solve.
+  /// Force of the fluid on each velocity node of the walls (3 × nodes) [N]; zero before a solve.
   Eigen::Matrix3Xd nodalForces() const;
   /// Moment about `centre` of the same force distribution [N m].
   Eigen::Vector3d moment(const std::vector<std::string>& groups, const Eigen::Vector3d& centre) const;
@@ -96,18 +107,18 @@ private:
     double alpha = 0.0;             // α0/Δt
     Eigen::Matrix3Xd history;       // Σ α_k u^k/Δt at nodes
     Eigen::Matrix3Xd meshVelocity;  // at nodes
-    Eigen::Matrix3Xd nodes;         // P2 node positions at the new level
+    Eigen::Matrix3Xd nodes;         // velocity node positions at the new level
     Eigen::Matrix3Xd vertices;
+    Eigen::Matrix3Xd advecting;     // semi-implicit: the extrapolated velocity; else empty
+    double dt = 0.0;                // 0: steady
     double time = 0.0;
   };
   StepReport solve(const TimeLevel& level);
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
                 fem::SparseMatrix* jacobian) const;
-  template <int Dim>
-  void assembleCells(const TaylorHoodKernel<Dim>& kernel, const TimeLevel& level,
-                     const Eigen::VectorXd& x, Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
-  void buildCellSlots();
   int linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reusePreconditioner);
+  /// y += K x with K the Jacobian as assembled, before the boundary rows (rawMatrix_).
+  void addRawMatrixProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   void applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
                       Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
@@ -125,15 +136,12 @@ private:
   FluidMesh mesh_;
   NavierStokesSettings settings_;
   int dim_;
-  P2Space space_;
-  TaylorHoodKernel<2> kernel2_;
-  TaylorHoodKernel<3> kernel3_;
+  VelocitySpace space_;
   std::map<std::string, std::vector<int>> facetOpposite_; // per group facet: opposite vertex
   std::unique_ptr<fem::SparseMatrix> jacobian_;
-  // Where each local Jacobian entry goes, built once with the pattern so that assembly does no
-  // search: per cell and local row representative (velocity node a — all components share one
-  // column layout — then each vertex), the offset of every local column within that CSR row.
-  std::vector<int> cellSlots_;
+  std::unique_ptr<CellAssembly> cells_; // this rank's cells, with the element's kernel
+  std::vector<double> rawMatrix_;       // Jacobian values before the boundary rows (linear steps)
+  int setupIterations_ = 0, lastIterations_ = 0; // Krylov counts: after the last ILU setup, last
   std::unique_ptr<PetscLinearSolver> linearSolver_;       // one rank
   std::unique_ptr<fem::LinearSolver> distributedSolver_; // several ranks
   int rank_ = 0, ranks_ = 1;

@@ -1,6 +1,6 @@
 #include "fluid-solver/ns/TaylorHoodKernel.hpp"
 
-#include "fluid-solver/ns/P2Space.hpp"
+#include "fluid-solver/ns/VelocitySpace.hpp"
 #include "fluid-solver/ns/SimplexQuadrature.hpp"
 
 namespace systole::fluid::ns {
@@ -46,10 +46,13 @@ TaylorHoodKernel<Dim>::TaylorHoodKernel() {
 }
 
 template <int Dim>
-double TaylorHoodKernel<Dim>::evaluate(const Corners& vertices, const NodeValues& u,
-                                       const NodeValues& w, const NodeValues& h,
-                                       const Pressures& p, const KernelCoefficients& k,
+double TaylorHoodKernel<Dim>::evaluate(const Values& cell, const KernelCoefficients& k,
                                        LocalVector& residual, LocalMatrix* jacobian) const {
+  const auto& vertices = cell.corners;
+  const auto& u = cell.u;
+  const auto& w = cell.w;
+  const auto& h = cell.h;
+  const auto& p = cell.p;
   constexpr int d = Dim, n2 = kVelocityNodes, n1 = kPressureNodes;
   using Square = Eigen::Matrix<double, d, d>;
   using Gradients = Eigen::Matrix<double, n2, d>;
@@ -80,7 +83,7 @@ double TaylorHoodKernel<Dim>::evaluate(const Corners& vertices, const NodeValues
     const auto& L = point.linear;
     const Gradients G = point.shapeByLambda * lambdaGradient;
     const Eigen::Matrix<double, d, 1> uq = u.transpose() * N;
-    const Eigen::Matrix<double, d, 1> cq = uq - w.transpose() * N;
+    const Eigen::Matrix<double, d, 1> cq = (cell.advecting - w).transpose() * N;
     const Eigen::Matrix<double, d, 1> hq = h.transpose() * N;
     const Square gradU = u.transpose() * G; // gradU(i, j) = ∂u_i/∂x_j
     const double pq = p.dot(L);

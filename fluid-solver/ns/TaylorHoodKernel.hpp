@@ -13,21 +13,15 @@
 // Laplacian form, whose natural condition (μ ∂u/∂n − p n = 0) is the do-nothing outflow that
 // Poiseuille flow satisfies; on no-slip walls it gives the same force as the symmetric form.
 //
-// Local unknown order: velocity component i of local node a at i·n2 + a, then pressures.
+// Local unknown order: velocity component i of local node a at i·n2 + a, then pressures. The
+// convecting velocity is `advecting` − w (CellKernel.hpp): the iterate u for Newton and Picard.
+#include "fluid-solver/ns/CellKernel.hpp"
+
 #include <Eigen/Dense>
 
 #include <vector>
 
 namespace systole::fluid::ns {
-
-
-struct KernelCoefficients {
-  double density = 1.0;   ///< ρ [kg/m³]
-  double viscosity = 1.0; ///< μ [Pa s]
-  double alpha = 0.0;     ///< α0/Δt [1/s]; 0 for a steady problem
-  bool convection = true; ///< false: Stokes
-  bool newton = true;     ///< false: Picard (drops ∂/∂u of the convecting velocity)
-};
 
 /// Templated on the dimension so that every local array has a compile-time size: assembly is the
 /// hot loop of a step, and fixed sizes let Eigen unroll and keep the element on the stack.
@@ -39,18 +33,13 @@ public:
   static constexpr int kSize = Dim * kVelocityNodes + kPressureNodes;
   using LocalMatrix = Eigen::Matrix<double, kSize, kSize, Eigen::RowMajor>; // scattered by rows
   using LocalVector = Eigen::Matrix<double, kSize, 1>;
-  using NodeValues = Eigen::Matrix<double, kVelocityNodes, Dim>;
-  using Corners = Eigen::Matrix<double, Dim, Dim + 1>;
-  using Pressures = Eigen::Matrix<double, kPressureNodes, 1>;
+  using Values = CellValues<Dim, kVelocityNodes>;
 
   TaylorHoodKernel();
 
-  /// `vertices`: d × (d+1) corner coordinates (positive orientation). `u`, `w`, `h`: nodal
-  /// velocity, mesh velocity and BDF history; `p`: vertex pressures. Fills the residual and, when
-  /// `jacobian` is not null, its derivative. Returns the cell's signed volume (times d!).
-  double evaluate(const Corners& vertices, const NodeValues& u, const NodeValues& w,
-                  const NodeValues& h, const Pressures& p, const KernelCoefficients& k,
-                  LocalVector& residual, LocalMatrix* jacobian) const;
+  /// Fills the residual and, when `jacobian` is not null, its derivative (CellKernel.hpp).
+  double evaluate(const Values& cell, const KernelCoefficients& k, LocalVector& residual,
+                  LocalMatrix* jacobian) const;
 
 private:
   // Reference-element tables, computed once: P2 values, P1 values and ∂N_a/∂λ_k per point.

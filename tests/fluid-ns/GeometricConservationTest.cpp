@@ -1,7 +1,9 @@
 // The geometric conservation law (seed § 2.6): moving the mesh must not create flow. Meshes are
 // moved arbitrarily — rigid translation, rigid rotation, a non-uniform interior deformation —
 // through a fluid at rest and through a uniform flow; after several BDF1/BDF2 Navier–Stokes steps
-// with Newton the velocity must still be the initial one to 1e-12 (relative to the flow speed;
+// with Newton (Taylor–Hood) or semi-implicit (stabilized P1–P1, whose SUPG/PSPG/grad-div terms
+// are multiples of the strong residual and ∇·u, both zero here) the velocity must still be the
+// initial one to 1e-12 (relative to the flow speed;
 // roundoff of the linear solves is ~1e-15). A discretization that integrated the mesh-velocity
 // divergence or the cell-volume change inconsistently would fail by orders of magnitude more.
 #include "FlowSetups.hpp"
@@ -54,14 +56,16 @@ Motion deform(const FluidMesh& mesh) {
   };
 }
 
-// Runs `steps` steps with the mesh at motion(X, t) and returns max |u − U| / max(|U|, 1).
-double driftAfterSteps(int dim, TimeScheme scheme, const Motion& motion, const Eigen::Vector3d& U,
-                       bool deformOnly) {
+// Runs four steps with the mesh at motion(X, t) and returns max |u − U| / max(|U|, 1).
+double driftAfterSteps(FlowElement element, int dim, TimeScheme scheme, const Motion& motion,
+                       const Eigen::Vector3d& U, bool deformOnly) {
   FluidMesh mesh = test::box(dim, dim == 2 ? 0.25 : 0.5);
   NavierStokesSettings settings;
   settings.scheme = scheme;
   settings.density = 1000.0;
   settings.viscosity = 0.004;
+  settings.element = element;
+  if (element == FlowElement::StabilizedP1) settings.linearization = Linearization::SemiImplicit;
   // The boundary holds the ambient flow U (Dirichlet), independent of the mesh motion.
   BoundaryCondition boundary = test::inlet("wall", U.norm(), BoundaryCondition::Profile::Uniform);
   boundary.direction = U.norm() > 0 ? Eigen::Vector3d(U.normalized()) : Eigen::Vector3d::UnitX();
@@ -79,31 +83,38 @@ double driftAfterSteps(int dim, TimeScheme scheme, const Motion& motion, const E
   return error.cwiseAbs().maxCoeff() / std::max(U.norm(), 1.0);
 }
 
+const char* name(FlowElement element) {
+  return element == FlowElement::TaylorHood ? "taylor-hood" : "p1p1";
+}
+
 } // namespace
 
 TEST_CASE("GCL: a resting fluid stays at rest under rigid and deforming mesh motion") {
   const Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  for (FlowElement element : {FlowElement::TaylorHood, FlowElement::StabilizedP1})
   for (int dim : {2, 3}) {
     for (TimeScheme scheme : {TimeScheme::Bdf1, TimeScheme::Bdf2}) {
       if (dim == 3 && scheme == TimeScheme::Bdf1) continue; // BDF1 in 2D only: keeps CI fast
-      INFO("dim " << dim << ", scheme " << (scheme == TimeScheme::Bdf1 ? "BDF1" : "BDF2"));
-      CHECK(driftAfterSteps(dim, scheme, translate, rest, false) <= 1e-12);
-      CHECK(driftAfterSteps(dim, scheme, dim == 2 ? rotateInPlane : rotateInSpace, rest, false) <=
-            1e-12);
-      CHECK(driftAfterSteps(dim, scheme, {}, rest, true) <= 1e-12);
+      INFO(name(element) << ", dim " << dim << ", scheme " << (scheme == TimeScheme::Bdf1 ? "BDF1" : "BDF2"));
+      CHECK(driftAfterSteps(element, dim, scheme, translate, rest, false) <= 1e-12);
+      CHECK(driftAfterSteps(element, dim, scheme, dim == 2 ? rotateInPlane : rotateInSpace, rest,
+                            false) <= 1e-12);
+      CHECK(driftAfterSteps(element, dim, scheme, {}, rest, true) <= 1e-12);
     }
   }
 }
 
 TEST_CASE("GCL: a uniform flow is preserved on a moving mesh") {
+  for (FlowElement element : {FlowElement::TaylorHood, FlowElement::StabilizedP1})
   for (int dim : {2, 3}) {
     const Eigen::Vector3d U = dim == 2 ? Eigen::Vector3d(0.4, -0.3, 0) : Eigen::Vector3d(0.4, -0.3, 0.2);
     for (TimeScheme scheme : {TimeScheme::Bdf1, TimeScheme::Bdf2}) {
       if (dim == 3 && scheme == TimeScheme::Bdf1) continue;
-      INFO("dim " << dim << ", scheme " << (scheme == TimeScheme::Bdf1 ? "BDF1" : "BDF2"));
-      CHECK(driftAfterSteps(dim, scheme, translate, U, false) <= 1e-12);
-      if (dim == 2) CHECK(driftAfterSteps(dim, scheme, rotateInPlane, U, false) <= 1e-12);
-      CHECK(driftAfterSteps(dim, scheme, {}, U, true) <= 1e-12);
+      INFO(name(element) << ", dim " << dim << ", scheme " << (scheme == TimeScheme::Bdf1 ? "BDF1" : "BDF2"));
+      CHECK(driftAfterSteps(element, dim, scheme, translate, U, false) <= 1e-12);
+      if (dim == 2)
+        CHECK(driftAfterSteps(element, dim, scheme, rotateInPlane, U, false) <= 1e-12);
+      CHECK(driftAfterSteps(element, dim, scheme, {}, U, true) <= 1e-12);
     }
   }
 }

@@ -6,7 +6,8 @@
 // (of each column's largest value) leaves a wide margin; a wrong partition (a cell assembled
 // twice or not at all) moves them by O(1). The second case does the same on a coarse 3D pipe
 // with the 3D default linear solver, the field split (pressure block found by its zero diagonal
-// over ranks), to 1e-7 of the axial velocity and pressure.
+// over ranks), to 1e-7 of the axial velocity and pressure. The third runs the channel with the
+// stabilized P1–P1 element (semi-implicit steps, one MUMPS solve each) to the same 1e-8.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -22,7 +23,8 @@ namespace {
 
 const std::string kBin = SYSTOLE_BIN_DIR "/systole-fluid";
 
-std::string writeScene(const std::filesystem::path& dir) {
+// `extra`: further settings lines (indented by 6), e.g. the element.
+std::string writeScene(const std::filesystem::path& dir, const std::string& extra = "") {
   std::filesystem::create_directories(dir);
   std::ostringstream s;
   s << "scene: fluid-mpi\ntime: {window: 0.005, end: 0.02}\n"
@@ -30,7 +32,7 @@ std::string writeScene(const std::filesystem::path& dir) {
     << "    mesh: Fluid-Wall\n    settings:\n"
     << "      mesh: " << SYSTOLE_SOURCE_DIR << "/meshes/fluid/channel.geo\n"
     << "      density: 1060\n      viscosity: 0.0035\n      time-step: 0.005\n"
-    << "      linear-solver: direct\n"
+    << "      linear-solver: direct\n" << extra
     << "      boundaries:\n"
     << "        inlet: {type: velocity-inlet, peak: 0.3, time: {type: ramp, duration: 0.01}}\n"
     << "        outlet: {type: windkessel, resistance: 1.0e4, distal-resistance: 1.0e5, "
@@ -89,13 +91,12 @@ std::string slurp(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-} // namespace
-
-TEST_CASE("systole-fluid --standalone gives the same flow on 1 and 2 MPI ranks") {
+// The moving-wall channel on 1 and 2 ranks: watch points equal to 1e-8 of each column's scale.
+void channelOnOneAndTwoRanks(const std::string& name, const std::string& extra) {
   const auto base = std::filesystem::temp_directory_path() /
-                    ("systole-fluid-mpi-" + std::to_string(getpid()));
+                    ("systole-fluid-mpi-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(base);
-  const std::string one = writeScene(base / "one"), two = writeScene(base / "two");
+  const std::string one = writeScene(base / "one", extra), two = writeScene(base / "two", extra);
   const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
   REQUIRE(std::system(("timeout 60 " + kBin + " --standalone " + one + " > " +
                        (base / "one.log").string() + " 2>&1").c_str()) == 0);
@@ -120,6 +121,16 @@ TEST_CASE("systole-fluid --standalone gives the same flow on 1 and 2 MPI ranks")
     }
   }
   std::filesystem::remove_all(base);
+}
+
+} // namespace
+
+TEST_CASE("systole-fluid --standalone gives the same flow on 1 and 2 MPI ranks") {
+  channelOnOneAndTwoRanks("th", "");
+}
+
+TEST_CASE("systole-fluid --standalone: the P1-P1 element gives the same flow on 1 and 2 MPI ranks") {
+  channelOnOneAndTwoRanks("p1p1", "      element: p1p1\n");
 }
 
 TEST_CASE("systole-fluid --standalone: a 3D pipe with the field-split solver on 1 and 2 MPI ranks") {

@@ -47,9 +47,9 @@ double pipeError(const NavierStokesSolver& solver, double radius, double peak) {
       Eigen::VectorXd lambda(4);
       lambda << 1 - q.barycentric.sum(), q.barycentric[0], q.barycentric[1], q.barycentric[2];
       Eigen::VectorXd values;
-      p2Shape(3, lambda, values, nullptr);
+      solver.space().shapeValues(lambda, values);
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      for (int a = 0; a < 10; ++a) u += values[a] * solver.state().velocity.col(solver.space().cellNodes()[c][a]);
+      for (int a = 0; a < solver.space().cellNodeCount(); ++a) u += values[a] * solver.state().velocity.col(solver.space().cellNodes()[c][a]);
       const Eigen::Vector3d x = mesh.points.col(cell[0]) + edges * q.barycentric;
       const double r2 = x.x() * x.x() + x.y() * x.y();
       const Eigen::Vector3d exact(0, 0, peak * (1 - r2 / (radius * radius)));
