@@ -6,7 +6,7 @@
 // with the same wall motion (`systole-fluid --standalone`, wall-motion setting): watch-point
 // velocity and pressure to 1e-8 relative (both Newton-converged to 1e-10), and the Pressure the
 // dummy received at the wall vertex x = 0.05 equal to the standalone wall pressure there.
-#include "support/Csv.hpp"
+#include "../support/Csv.hpp"
 #include "support/Transport.hpp"
 
 #include <unistd.h>

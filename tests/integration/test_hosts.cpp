@@ -7,7 +7,7 @@
 //
 // Tagged [.hosts]: hidden from the plain integration run and registered separately as
 // integration/hosts/<case> with SKIP_RETURN_CODE 77, since making namespaces needs root.
-#include "support/Csv.hpp"
+#include "../support/Csv.hpp"
 #include "support/NetworkHosts.hpp"
 
 #include <fstream>

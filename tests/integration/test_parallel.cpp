@@ -2,7 +2,7 @@
 // started by `systole run`) against the same scenes on 1 rank. Each rank registers a contiguous half of its mesh; the coupler
 // assembles the halves into the one mesh it maps. The arithmetic of the coupler does not depend
 // on how the mesh arrived (same vertex order, same values), so the results must be bitwise equal.
-#include "support/Csv.hpp"
+#include "../support/Csv.hpp"
 #include "support/Transport.hpp"
 
 #include <algorithm>

@@ -2,8 +2,10 @@
 // dummy whose load depends analytically on the plate angle: the plate must settle at the analytic
 // coupled equilibrium, every window converged.
 #include "support/Transport.hpp"
+#include "../support/Csv.hpp"
 #include "common/yaml/Settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -11,20 +13,6 @@
 using namespace systole::test;
 
 namespace {
-
-std::vector<std::vector<double>> readRows(const std::string& path, std::string& header) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::getline(in, header);
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // φ* = a / (k + a/φ1), a = P0 A (c - r)·x̂ for the plate along x hinged about z, from the scene's values.
 double analyticEquilibrium(const std::string& scenePath) {
@@ -55,9 +43,10 @@ TEST_CASE("rigid hinged plate couples implicitly and settles at the analytic equ
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
 
-  std::string header;
-  const auto trajectory = readRows(out + "/trajectory-plate.csv", header);
-  REQUIRE(header.find(",angle,") != std::string::npos);
+  const auto trajectoryTable = readCsvRows(out + "/trajectory-plate.csv");
+  const auto& header = trajectoryTable.header;
+  REQUIRE(std::find(header.begin(), header.end(), "angle") != header.end());
+  const auto& trajectory = trajectoryTable.rows;
   REQUIRE(trajectory.size() == 101); // t = 0 and every window
   const double expected = analyticEquilibrium(scene);
   const double angle = trajectory.back().at(11), rate = trajectory.back().at(10);
@@ -72,7 +61,7 @@ TEST_CASE("rigid hinged plate couples implicitly and settles at the analytic equ
     CHECK(row.at(11) < 1.0);
   }
 
-  const auto iterations = readRows(out + "/iterations.csv", header);
+  const auto iterations = readCsvRows(out + "/iterations.csv").rows;
   REQUIRE(iterations.size() == 100);
   double most = 0.0;
   for (const auto& row : iterations) {

@@ -1,6 +1,7 @@
 // `systole-rigid --standalone` on the demo scene configs/rigid-hinged-plate.yaml: the leaflet opens
 // to its stop, is held there, closes onto its seat; and settings errors exit 2 with file:line.
 #include "support/Processes.hpp"
+#include "../support/Csv.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -18,19 +19,10 @@ TEST_CASE("systole-rigid --standalone runs configs/rigid-hinged-plate.yaml", "[i
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
 
-  std::ifstream csv(out + "/trajectory-leaflet.csv");
-  REQUIRE(csv);
-  std::string line;
-  std::getline(csv, line);
-  std::vector<double> time, angle;
-  while (std::getline(csv, line)) {
-    std::stringstream cells(line);
-    std::vector<double> row;
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    REQUIRE(row.size() == 17);
-    time.push_back(row[0]);
-    angle.push_back(row[11]);
-  }
+  const auto trajectory = readCsv(out + "/trajectory-leaflet.csv");
+  REQUIRE(trajectory.count("angle"));
+  const std::vector<double>& time = trajectory.at("time");
+  const std::vector<double>& angle = trajectory.at("angle");
   REQUIRE(time.size() == 401);
   CHECK(time.back() == Approx(0.4));
   const double open = 1.4835;

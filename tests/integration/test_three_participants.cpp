@@ -1,7 +1,7 @@
 // Three participants in one implicit loop, as real processes through `systole run`: the ring
 // of tests/integration/scenes/three-ring.yaml converges to its closed-form fixed point in every
 // window, and the same ring without acceleration is stopped as diverging.
-#include "support/Csv.hpp"
+#include "../support/Csv.hpp"
 #include "support/Processes.hpp"
 #include "common/yaml/Settings.hpp"
 

@@ -1,6 +1,6 @@
 // The 1D elastic tube coupled end to end (launcher, coupler, systole-fluid tube-1d,
 // systole-solid tube-wall-1d) against the monolithic solver of the same discrete equations.
-#include "support/Csv.hpp"
+#include "../support/Csv.hpp"
 #include "support/Transport.hpp"
 #include "fluid-solver/model/MonolithicTube1d.hpp"
 #include "fluid-solver/model/Tube1d.hpp"

@@ -1,6 +1,8 @@
 // Standalone runs through the library: time section, output directory and the trajectory files.
 #include "rigid-solver/model/Standalone.hpp"
 
+#include "../support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -36,19 +38,13 @@ TEST_CASE("standalone: a falling body, every second step written", "[rigid][stan
   const StandaloneSummary summary = runStandalone(run);
   REQUIRE(summary.files.size() == 1);
   CHECK(summary.files[0] == run.outputDirectory + "/trajectory-ball.csv");
-  std::ifstream csv(summary.files[0]);
-  std::string header, line, last;
-  std::getline(csv, header);
+  const auto table = systole::test::readCsvRows(summary.files[0]);
+  std::string header;
+  for (const auto& name : table.header) header += (header.empty() ? "" : ",") + name;
   CHECK(header == "time,x,y,z,qw,qx,qy,qz,omega_x,omega_y,omega_z,angle,kinetic,potential,Lx,Ly,Lz");
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
-    last = line;
-  }
-  CHECK(rows == 6); // t = 0, 0.2, ..., 1.0
-  std::vector<double> v;
-  std::stringstream cells(last);
-  for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  CHECK(table.rows.size() == 6); // t = 0, 0.2, ..., 1.0
+  REQUIRE(!table.rows.empty());
+  const std::vector<double>& v = table.rows.back();
   REQUIRE(v.size() == 17);
   CHECK(v[0] == Approx(1.0));
   CHECK(v[1] == Approx(1.0).epsilon(1e-12));  // x = v t

@@ -7,6 +7,8 @@
 // must have mattered (the answer without it differs). The solid also writes DisplacementDelta:
 // at every window end it must be that window's change of Displacement, as the coupler records
 // both at the tip vertex (output.watch on the solid's mesh).
+#include "../support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -23,21 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::vector<double>> readCsv(const fs::path& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::string line;
-  std::getline(in, line); // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
+std::vector<std::vector<double>> readRows(const fs::path& path) { return systole::test::readCsvRows(path).rows; }
 
 constexpr double pressure = 200; // [Pa] on the free boundary: 4 N/m axial, well below buckling (22 N/m)
 
@@ -71,7 +59,7 @@ std::vector<std::vector<double>> runStandalone(const fs::path& dir, const std::s
                               " > " + (dir / (name + ".log")).string() + " 2>&1";
   INFO(command);
   REQUIRE(std::system(command.c_str()) == 0);
-  return readCsv(out / "watch-A.csv");
+  return readRows(out / "watch-A.csv");
 }
 
 } // namespace
@@ -103,7 +91,7 @@ TEST_CASE("solid-fe coupled serial-implicit to a prescribed pressure reproduces 
   INFO(command << " (log: " << (dir / "run.log").string() << ")");
   REQUIRE(std::system(command.c_str()) == 0);
 
-  const auto coupled = readCsv(solidOut / "watch-A.csv");
+  const auto coupled = readRows(solidOut / "watch-A.csv");
   const auto standalone = runStandalone(dir, "standalone", true);
   const auto unloaded = runStandalone(dir, "gravity-only", false);
   REQUIRE(coupled.size() == 11); // t = 0 and each of the 10 windows
@@ -117,7 +105,7 @@ TEST_CASE("solid-fe coupled serial-implicit to a prescribed pressure reproduces 
   CHECK(std::abs(standalone.back()[1] - unloaded.back()[1]) > 1e-5);
 
   // Every window converged in at least two iterations (the repeat exercised the checkpoint).
-  const auto iterations = readCsv(runOut / "iterations.csv");
+  const auto iterations = readRows(runOut / "iterations.csv");
   REQUIRE(iterations.size() == 10);
   for (const auto& row : iterations) {
     CHECK(row.at(2) >= 2);
@@ -125,12 +113,8 @@ TEST_CASE("solid-fe coupled serial-implicit to a prescribed pressure reproduces 
   }
   // The coupler's watch at the tip vertex: window,time, then every data on that mesh (12 digits).
   // Row w holds window w's end, so its delta is the change from row w-1 (from zero in window 1).
-  std::ifstream header(runOut / "watch-tip.csv");
-  std::string line;
-  std::getline(header, line);
-  std::vector<std::string> names;
-  std::stringstream cells(line);
-  for (std::string cell; std::getline(cells, cell, ',');) names.push_back(cell);
+  const auto tipTable = systole::test::readCsvRows(runOut / "watch-tip.csv");
+  const auto& names = tipTable.header;
   auto column = [&](const std::string& name) {
     const auto it = std::find(names.begin(), names.end(), name);
     REQUIRE(it != names.end());
@@ -138,7 +122,7 @@ TEST_CASE("solid-fe coupled serial-implicit to a prescribed pressure reproduces 
   };
   const std::size_t u[2] = {column("Displacement_x"), column("Displacement_y")};
   const std::size_t du[2] = {column("DisplacementDelta_x"), column("DisplacementDelta_y")};
-  const auto tip = readCsv(runOut / "watch-tip.csv");
+  const auto& tip = tipTable.rows;
   REQUIRE(tip.size() == 10);
   for (std::size_t w = 0; w < tip.size(); ++w) {
     INFO("window " << w + 1);

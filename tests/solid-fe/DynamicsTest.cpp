@@ -21,6 +21,7 @@ TEST_CASE("CSM3 coarse: generalized-alpha with rho = 0.5 damps the response") {
   const auto alpha = test::runCsm3(0.01, 0.02, 2.5, TimeScheme::GeneralizedAlpha, 0.5);
   // Both still oscillate at the bar's frequency (second-order accurate schemes, Δt = T/45)...
   CHECK(alpha.frequency == Approx(newmark.frequency).epsilon(0.03));
-  // ... but high-frequency damping also takes some of the first mode at this coarse Δt.
-  CHECK(alpha.amplitude < newmark.amplitude);
+  // ... but the damping shows over the run: the range of all periods (the last one alone mixes
+  // in the phase of the higher modes) is smaller.
+  CHECK(alpha.envelope < newmark.envelope);
 }

@@ -4,6 +4,8 @@
 //  - configs/solid-csm2.yaml (static): also within 1 % of Turek & Hron's CSM2 (uy = -1.690e-2 m);
 //  - CSM3 for 20 Newmark steps (dynamic): the first operator is the mass matrix, whose zero
 //    cross-component entries the tangent later fills (the distributed matrix must keep them).
+#include "../support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -19,15 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 
 std::pair<double, double> lastTip(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  std::istringstream row(last);
-  double t = 0, ux = 0, uy = 0;
-  char comma;
-  row >> t >> comma >> ux >> comma >> uy;
-  return {ux, uy};
+  const auto rows = systole::test::readCsvRows(csv).rows;
+  REQUIRE(!rows.empty());
+  REQUIRE(rows.back().size() >= 3); // time, ux, uy
+  return {rows.back()[1], rows.back()[2]};
 }
 
 fs::path scratch(const std::string& name) {

@@ -1,6 +1,8 @@
 // The executable in standalone mode on configs/solid-csm1.yaml: exit code 0, a readable XDMF
 // file, and a watch-point CSV whose last row is the CSM1 tip displacement within 1 % of
 // Turek & Hron (2006) (ux = -7.187e-3, uy = -6.610e-2 m; the scene's 4 mm Tri6 mesh is 0.2 % off).
+#include "../support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -18,14 +20,10 @@ TEST_CASE("systole-solid --standalone runs the CSM1 scene and writes its outputs
   REQUIRE(std::system(command.c_str()) == 0);
   CHECK(std::filesystem::exists(out / "fields.xdmf"));
   CHECK(std::filesystem::exists(out / "fields.h5"));
-  std::ifstream csv(out / "watch-A.csv");
-  std::string line, last;
-  while (std::getline(csv, line))
-    if (!line.empty()) last = line;
-  std::istringstream row(last);
-  double t, ux, uy;
-  char comma;
-  row >> t >> comma >> ux >> comma >> uy;
+  const auto rows = systole::test::readCsvRows(out / "watch-A.csv").rows;
+  REQUIRE(!rows.empty());
+  REQUIRE(rows.back().size() >= 3); // time, ux, uy
+  const double ux = rows.back()[1], uy = rows.back()[2];
   CHECK(ux == Approx(-7.187e-3).epsilon(0.01));
   CHECK(uy == Approx(-6.610e-2).epsilon(0.01));
 }

@@ -1,8 +1,12 @@
 #pragma once
 // Turek & Hron (2006) CSM3: the CSM1 bar released from rest under gravity. Runs the bar with a
-// given mesh size, step and end time and measures the tip's vertical oscillation after the first
-// half period: mean and amplitude from its extremes, frequency from the spacing of the crossings
-// of the mean (linear interpolation between steps).
+// given mesh size, step and end time and measures the tip's oscillation as the benchmark defines
+// it: mean = (max + min)/2 and amplitude = (max - min)/2 over the LAST period of the run, the
+// frequency from the spacing of the crossings of the mean after the first half period (linear
+// interpolation between steps). The last period matters: an undamped scheme (Newmark average
+// acceleration) keeps the higher bending modes, which beat against the first, so extremes over
+// the whole run exceed one period's (measured on h = 5 mm over 10 s: ux's amplitude 14.62e-3
+// over 0.5-10 s).
 #include "common/fem/GmshMesh.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
@@ -16,22 +20,32 @@ namespace systole::solid::test {
 
 struct Oscillation {
   double mean = 0, amplitude = 0, frequency = 0;
+  double envelope = 0; ///< half the range over the whole run after `from` (all periods)
 };
+
+inline Oscillation extremes(const std::vector<double>& y, std::size_t first, std::size_t last) {
+  const auto [lo, hi] = std::minmax_element(y.begin() + first, y.begin() + last);
+  return {0.5 * (*lo + *hi), 0.5 * (*hi - *lo), 0.0, 0.5 * (*hi - *lo)};
+}
 
 inline Oscillation measure(const std::vector<double>& t, const std::vector<double>& y, double from) {
   std::size_t first = 0;
   while (first < t.size() && t[first] < from) ++first;
-  const auto [lo, hi] = std::minmax_element(y.begin() + first, y.end());
-  Oscillation o;
-  o.mean = 0.5 * (*lo + *hi);
-  o.amplitude = 0.5 * (*hi - *lo);
+  Oscillation o = extremes(y, first, y.size()); // first estimate of the mean: the whole run's
   std::vector<double> crossings;
+  std::vector<std::size_t> upward; // step indices just after an upward crossing
   for (std::size_t i = first + 1; i < t.size(); ++i) {
     const double a = y[i - 1] - o.mean, b = y[i] - o.mean;
     if ((a < 0) != (b < 0)) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+    if (a < 0 && b >= 0) upward.push_back(i);
   }
   if (crossings.size() >= 3)
     o.frequency = 0.5 * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  if (upward.size() >= 2) { // the last full period: between the last two upward crossings
+    const Oscillation last = extremes(y, upward[upward.size() - 2] - 1, upward.back() + 1);
+    o.mean = last.mean;
+    o.amplitude = last.amplitude;
+  }
   return o;
 }
 

@@ -3,10 +3,12 @@
 // configs/elastic-tube-1d.yaml with the wall stiffness, window and acceleration replaced, run with
 // `systole run`, its outputs compared with the monolithic reference.
 #include "../integration/support/Processes.hpp"
+#include "../support/Csv.hpp"
 #include "fluid-solver/model/MonolithicTube1d.hpp"
 #include "fluid-solver/model/Tube1dSettings.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -40,26 +42,14 @@ inline std::string replaceAll(std::string text, const std::string& from, const s
   return text;
 }
 
-inline std::vector<std::vector<double>> readRows(const std::string& path, std::vector<std::string>& header,
-                                                 bool& finite) {
-  std::ifstream in(path);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  header.clear();
-  std::stringstream h(line);
-  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream r(line);
-    for (std::string cell; std::getline(r, cell, ',');) {
-      const double v = std::strtod(cell.c_str(), nullptr);
-      if (!std::isfinite(v) || cell.find("nan") != std::string::npos) finite = false;
-      row.push_back(v);
-    }
-    rows.push_back(row);
-  }
-  return rows;
+// The rows of an output CSV (none if the run wrote none); clears `finite` on a NaN or infinity.
+inline CsvTable readRows(const std::string& path, bool& finite) {
+  if (!std::filesystem::exists(path)) return {};
+  CsvTable table = readCsvRows(path);
+  for (const auto& row : table.rows)
+    for (double v : row)
+      if (!std::isfinite(v)) finite = false;
+  return table;
 }
 
 inline TubeResult runTube(const std::string& name, const TubeCase& c) {
@@ -95,8 +85,7 @@ inline TubeResult runTube(const std::string& name, const TubeCase& c) {
   result.success = run.status.success();
   result.log = run.out + run.err;
   result.wall = run.seconds;
-  std::vector<std::string> header;
-  for (const auto& row : readRows(out + "/iterations.csv", header, result.finiteOutputs)) {
+  for (const auto& row : readRows(out + "/iterations.csv", result.finiteOutputs).rows) {
     result.iterations.push_back(static_cast<long>(row.at(2)));
     result.converged.push_back(static_cast<int>(row.at(3)));
   }
@@ -105,9 +94,10 @@ inline TubeResult runTube(const std::string& name, const TubeCase& c) {
   const auto reference = fluid::runMonolithic(settings, c.window, c.windows);
   double deviation = 0.0, scale = 0.0;
   for (const auto& [watch, vertex] : std::vector<std::pair<std::string, int>>{{"inlet", 0}, {"middle", 50}, {"outlet", 100}}) {
-    const auto rows = readRows(out + "/watch-" + watch + ".csv", header, result.finiteOutputs);
+    const auto table = readRows(out + "/watch-" + watch + ".csv", result.finiteOutputs);
+    const auto& rows = table.rows;
     REQUIRE(rows.size() == reference.size());
-    const auto column = std::find(header.begin(), header.end(), "Pressure") - header.begin();
+    const auto column = std::find(table.header.begin(), table.header.end(), "Pressure") - table.header.begin();
     for (std::size_t k = 0; k < rows.size(); ++k) {
       scale = std::max(scale, std::abs(reference[k].pressure[vertex]));
       deviation = std::max(deviation, std::abs(rows[k][column] - reference[k].pressure[vertex]));
