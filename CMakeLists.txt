@@ -15,8 +15,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SYSTOLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SYSTOLE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan without its pointer checks (alignment, null, object-size): with them, g++ 12 took 2-4x
+  # longer on the Eigen-heavy sources (SolidModel.cpp: 94-137 s against 55 s; Coupler.cpp: 45 s
+  # against 27 s at -O2 -g), and AddressSanitizer already stops null and out-of-object accesses.
+  set(systole_sanitizers -fsanitize=address,undefined -fno-sanitize=alignment,null,object-size)
+  add_compile_options(${systole_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(${systole_sanitizers})
 endif()
 
 find_package(Threads REQUIRED)
