@@ -1,7 +1,8 @@
 // CSM3 at the tolerance: h = 5 mm Tri6, Δt = 5 ms, 10 s (about 11 periods), Newmark.
-// Asserted: tip uy mean, amplitude and frequency within 2 % of Turek & Hron (2006)
-// (-63.607e-3 +- 65.160e-3 m at 1.0995 Hz); ux's amplitude within 5 % (a second-order effect of
-// the rotation, more sensitive to the mesh).
+// Asserted: tip uy mean, amplitude and frequency, and ux's amplitude, within 2 % of Turek & Hron
+// (2006) (uy -63.607e-3 +- 65.160e-3 m, ux -14.305e-3 +- 14.305e-3 m, at 1.0995 Hz), measured
+// over the last period as the benchmark does. Measured (h = 5 mm, Δt = 5 ms, 2 000 steps):
+// uy -63.551e-3 +- 65.095e-3 at 1.0947 Hz, ux -14.282e-3 +- 14.282e-3 (0.1 %, 0.1 %, 0.44 %, 0.16 %).
 #include "../solid-fe/TurekHronCsm3.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,5 +17,5 @@ TEST_CASE("CSM3: tip amplitude and frequency within 2 % of the reference") {
   CHECK(o.frequency == Approx(1.0995).epsilon(0.02));
   CHECK(o.amplitude == Approx(65.160e-3).epsilon(0.02));
   CHECK(o.mean == Approx(-63.607e-3).epsilon(0.02));
-  CHECK(horizontal.amplitude == Approx(14.305e-3).epsilon(0.05));
+  CHECK(horizontal.amplitude == Approx(14.305e-3).epsilon(0.02));
 }
