@@ -43,6 +43,7 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
   std::string linear = "fieldsplit", linearP1 = "ilu";
   std::string only;         // one element's rows only
   int steps = 10;
+  std::vector<double> sizes{0.2, 0.12}; // pipe mesh sizes (R = 0.5): ~1 100 and ~4 700 tets
   bool oursOnly = false;
   std::string petscOptions; // appended to our solver's defaults (e.g. to try preconditioners)
   for (int i = 1; i < argc; ++i) {
@@ -227,19 +229,25 @@ int main(int argc, char** argv) {
     else if (arg == "--element" && i + 1 < argc) only = argv[++i];
     else if (arg == "--steps" && i + 1 < argc) steps = std::max(2, std::atoi(argv[++i]));
     else if (arg == "--ours-only") oursOnly = true;
+    else if (arg == "--sizes" && i + 1 < argc) {
+      sizes.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');) sizes.push_back(std::atof(item.c_str()));
+    }
     else {
       std::fprintf(stderr, "systole-bench-fluid: unknown argument '%s' (--csv F, --linear "
                            "fieldsplit|direct, --linear-p1 ilu|fieldsplit|direct, --element "
-                           "p1p1|taylor-hood, --steps N, --ours-only, --petsc OPTIONS)\n",
+                           "p1p1|taylor-hood, --steps N, --sizes H1,H2,..., --ours-only, --petsc OPTIONS)\n",
                    arg.c_str());
       return 2;
     }
   }
   if ((linear != "fieldsplit" && linear != "direct") ||
       (linearP1 != "ilu" && linearP1 != "fieldsplit" && linearP1 != "direct") ||
-      (!only.empty() && only != "p1p1" && only != "taylor-hood")) {
+      (!only.empty() && only != "p1p1" && only != "taylor-hood") || sizes.empty() ||
+      std::any_of(sizes.begin(), sizes.end(), [](double h) { return !(h > 0.01 && h < 1.0); })) {
     std::fprintf(stderr, "systole-bench-fluid: --linear must be fieldsplit or direct, --linear-p1 "
-                         "ilu, fieldsplit or direct, --element p1p1 or taylor-hood\n");
+                         "ilu, fieldsplit or direct, --element p1p1 or taylor-hood, --sizes between 0.01 and 1\n");
     return 2;
   }
   try {
@@ -253,9 +261,10 @@ int main(int argc, char** argv) {
     pipe.tolerance = 1e-6;
     pipe.steps = steps;
     std::vector<PipeMesh> meshes;
-    for (const auto& [name, size] : std::vector<std::pair<std::string, double>>{
-             {"pipe-h0.2", 0.2}, {"pipe-h0.12", 0.12}}) {
-      const std::string dir = root + "/" + name;
+    for (const double size : sizes) {
+      std::ostringstream label;
+      label << "pipe-h" << size;
+      const std::string name = label.str(), dir = root + "/" + name;
       std::filesystem::remove_all(dir);
       std::filesystem::create_directories(dir);
       meshes.push_back({name, pipeMesh(size, dir + "/pipe.msh")});
