@@ -283,7 +283,7 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   // boundary rows) residual and matrix instead of assembling again (one rank: over several the
   // matrix is partial).
   const bool byLinearity = linear && ranks_ == 1;
-  if (byLinearity) raw = residual, rawMatrix_ = jacobian_->values();
+  if (byLinearity) raw = residual, rawMatrix_ = *jacobian_;
   applyDirichlet(fixed, x, residual, jacobian_.get());
   const double initialResidual = residual.lpNorm<Eigen::Infinity>();
   for (int iteration = 1;; ++iteration) {
@@ -293,7 +293,9 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
     x += update;
     report.nonlinearIterations = iteration;
     if (byLinearity) {
-      addRawMatrixProduct(update, raw);
+      Eigen::VectorXd product;
+      rawMatrix_->multiply(update, product);
+      raw += product;
       break;
     }
     // The residual without boundary rows is kept for the wall forces; with them, for convergence.
@@ -326,16 +328,6 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
-}
-
-void NavierStokesSolver::addRawMatrixProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
-  const auto& start = jacobian_->pattern().rowStart;
-  const auto& columns = jacobian_->pattern().columns;
-  for (int row = 0; row < unknownCount(); ++row) {
-    double sum = 0.0;
-    for (int k = start[row]; k < start[row + 1]; ++k) sum += rawMatrix_[k] * x[columns[k]];
-    y[row] += sum;
-  }
 }
 
 int NavierStokesSolver::linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x,

@@ -117,8 +117,6 @@ private:
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
                 fem::SparseMatrix* jacobian) const;
   int linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reusePreconditioner);
-  /// y += K x with K the Jacobian as assembled, before the boundary rows (rawMatrix_).
-  void addRawMatrixProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   void applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
                       Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
@@ -140,7 +138,7 @@ private:
   std::map<std::string, std::vector<int>> facetOpposite_; // per group facet: opposite vertex
   std::unique_ptr<fem::SparseMatrix> jacobian_;
   std::unique_ptr<CellAssembly> cells_; // this rank's cells, with the element's kernel
-  std::vector<double> rawMatrix_;       // Jacobian values before the boundary rows (linear steps)
+  std::optional<fem::SparseMatrix> rawMatrix_; // Jacobian before the boundary rows (linear steps)
   int setupIterations_ = 0, lastIterations_ = 0; // Krylov counts: after the last ILU setup, last
   std::unique_ptr<PetscLinearSolver> linearSolver_;       // one rank
   std::unique_ptr<fem::LinearSolver> distributedSolver_; // several ranks
