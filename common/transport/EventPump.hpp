@@ -19,6 +19,9 @@ public:
   /// Runs the handlers that are ready without blocking, unless another thread is running them:
   /// a send is then written by the sending thread at once, not by the next wait or tick.
   virtual void runReady() = 0;
+  /// Runs `work` on the calling thread as one of the handlers, if no other thread is running
+  /// them (or this one is); false, with `work` not run, if another thread is.
+  virtual bool runHere(const std::function<void()>& work) = 0;
   /// True on a thread that is running this pump's handlers right now.
   virtual bool runningHere() const = 0;
   /// Makes a runOne() in progress on another thread return (an event arrived from elsewhere).

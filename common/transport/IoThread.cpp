@@ -65,6 +65,18 @@ void IoThread::runReady() {
   io_.poll();
 }
 
+bool IoThread::runHere(const std::function<void()>& work) {
+  if (runningHere()) {
+    work();
+    return true;
+  }
+  std::unique_lock turn(turn_, std::try_to_lock);
+  if (!turn) return false;
+  RunningHere here(this);
+  work();
+  return true;
+}
+
 bool IoThread::runningHere() const { return running == this; }
 
 void IoThread::wake() {

@@ -37,6 +37,7 @@ public:
 
   void runOne(Clock::time_point deadline, const std::function<bool()>& ready) override;
   void runReady() override;
+  bool runHere(const std::function<void()>& work) override;
   bool runningHere() const override;
   void wake() override;
 

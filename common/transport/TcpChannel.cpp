@@ -38,6 +38,7 @@ TcpChannel::TcpChannel(ChannelId id, tcp::socket socket, Inbox& inbox, ChannelOp
   setPeer(endpointName(socket_));
   boost::system::error_code ignored;
   socket_.set_option(tcp::no_delay(true), ignored); // small control messages must not wait
+  socket_.non_blocking(true, ignored);               // writeDirect must never block
   lastReceive_ = lastSend_ = Inbox::Clock::now();
 }
 
@@ -57,31 +58,43 @@ void TcpChannel::send(protocol::Frame&& frame) {
                                   " bytes, over the frame limit of " +
                                   std::to_string(options_.maxPayload) +
                                   "; raise coupler.max-frame-mib");
-  // The payload moves to the io thread (no copy); the header is made there, where the sequence
+  // The payload moves into the handler (no copy); the header is made there, where the sequence
   // order is kept.
   auto out = std::make_shared<Outgoing>();
   out->payload = std::move(frame.payload);
-  asio::post(socket_.get_executor(), [self = shared_from_this(), out, type = frame.type] {
+  runOrPost([self = shared_from_this(), out, type = frame.type] {
     if (self->done_ || self->closing_) return;
     out->header = protocol::encodeHeader(type, out->payload.size(), self->sendSequence_++,
                                          self->options_.maxPayload);
     self->writeQueue_.push_back(std::move(*out));
     self->writeNext();
   });
-  writeNow();
 }
 
-void TcpChannel::writeNow() {
-  if (EventPump* pump = inbox_.pump()) pump->runReady();
+void TcpChannel::runOrPost(std::function<void()> work) {
+  EventPump* pump = inbox_.pump();
+  bool ran = false;
+  if (pump && posted_ == 0)
+    pump->runHere([&] {
+      if (posted_ != 0) return; // posted by another thread meanwhile: queue behind it
+      work();
+      ran = true;
+    });
+  if (ran) return;
+  ++posted_;
+  asio::post(socket_.get_executor(), [self = shared_from_this(), work = std::move(work)] {
+    --self->posted_;
+    work();
+  });
+  if (pump) pump->runReady(); // runs it here after all if the other thread let go meanwhile
 }
 
 void TcpChannel::close() {
-  asio::post(socket_.get_executor(), [self = shared_from_this()] {
+  runOrPost([self = shared_from_this()] {
     if (self->done_) return;
     self->closing_ = true;
     if (!self->writing_) self->shutdown();
   });
-  writeNow();
 }
 
 void TcpChannel::readMore() {
@@ -121,21 +134,42 @@ void TcpChannel::onRead(const boost::system::error_code& ec, std::size_t n) {
   readMore();
 }
 
+std::array<asio::const_buffer, 2> TcpChannel::Outgoing::rest() const {
+  const std::size_t inHeader = std::min(written, header.size());
+  return {asio::buffer(header) + inHeader, asio::buffer(payload) + (written - inHeader)};
+}
+
+bool TcpChannel::writeDirect() {
+  Outgoing& out = writeQueue_.front();
+  boost::system::error_code ec;
+  out.written += socket_.send(out.rest(), 0, ec); // non-blocking (see the constructor)
+  if (ec && ec != asio::error::would_block && ec != asio::error::try_again)
+    fail("send failed: " + ec.message());
+  return out.written == out.header.size() + out.payload.size();
+}
+
 void TcpChannel::writeNext() {
-  if (writing_ || writeQueue_.empty() || done_) return;
-  writing_ = true;
-  const Outgoing& out = writeQueue_.front();
-  const std::array<asio::const_buffer, 2> buffers{asio::buffer(out.header), asio::buffer(out.payload)};
-  asio::async_write(socket_, buffers,
-                    [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
-                      self->writing_ = false;
-                      if (self->done_) return;
-                      if (ec) return self->fail("send failed: " + ec.message());
-                      self->lastSend_ = Inbox::Clock::now();
-                      self->writeQueue_.pop_front();
-                      if (self->writeQueue_.empty() && self->closing_) return self->shutdown();
-                      self->writeNext();
-                    });
+  while (!writing_ && !done_ && !writeQueue_.empty()) {
+    if (writeDirect()) {
+      lastSend_ = Inbox::Clock::now();
+      writeQueue_.pop_front();
+      continue;
+    }
+    if (done_) return;
+    // The socket's buffer is full: the rest goes out as the peer reads, from the handlers.
+    writing_ = true;
+    asio::async_write(socket_, writeQueue_.front().rest(),
+                      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) {
+                        self->writing_ = false;
+                        if (self->done_) return;
+                        if (ec) return self->fail("send failed: " + ec.message());
+                        self->lastSend_ = Inbox::Clock::now();
+                        self->writeQueue_.pop_front();
+                        self->writeNext();
+                      });
+    return;
+  }
+  if (!writing_ && !done_ && closing_) shutdown();
 }
 
 void TcpChannel::armTimer() {

@@ -1,8 +1,10 @@
 #pragma once
-// A Channel over a TCP socket (Boost.Asio). All socket work runs in the IoThread's handlers (on
-// whichever thread has its turn, see IoThread); the public methods post to it, then run
-// what they posted themselves when no other thread is running the handlers. Lifetime:
-// shared_ptr, kept alive by its pending handlers.
+// A Channel over a TCP socket (Boost.Asio). All socket work runs as the IoThread's handlers (on
+// whichever thread has its turn, see IoThread). The public methods run their work at once on the
+// calling thread when no other thread is running the handlers, else post it. A frame that fits
+// the socket's buffer is then written by one send call on the sending thread: no completion
+// handler, no poll of the io_context (a coupling iteration of the solver dummies is four such
+// frames). Lifetime: shared_ptr, kept alive by its pending handlers.
 #include "Channel.hpp"
 #include "Inbox.hpp"
 #include "Listener.hpp"
@@ -12,7 +14,9 @@
 #include <boost/asio/steady_timer.hpp>
 
 #include <array>
+#include <atomic>
 #include <deque>
+#include <functional>
 
 namespace systole::transport {
 
@@ -27,12 +31,15 @@ public:
   void close() override;
 
 private:
-  /// Runs the posted send or close on the calling thread if no other thread runs the handlers
-  /// (see IoThread), sparing a wake-up.
-  void writeNow();
+  /// Runs `work` as a handler: here and now if this thread may and nothing posted before is
+  /// still waiting (frames keep their order), else posted to whichever thread runs them next.
+  void runOrPost(std::function<void()> work);
   void readMore();
   void onRead(const boost::system::error_code& ec, std::size_t n);
   void writeNext();
+  /// Writes as much of the front frame as the socket takes without blocking; true once all of
+  /// it is written. A broken connection fails the channel.
+  bool writeDirect();
   void armTimer();
   void fail(const std::string& message);
   void shutdown();
@@ -47,10 +54,13 @@ private:
   struct Outgoing {
     std::array<std::uint8_t, protocol::kHeaderSize> header{};
     std::vector<std::uint8_t> payload;
+    std::size_t written = 0; ///< bytes of header + payload already sent
+    std::array<boost::asio::const_buffer, 2> rest() const;
   };
   std::deque<Outgoing> writeQueue_;
   std::uint32_t sendSequence_ = 0;
-  bool writing_ = false;
+  std::atomic<int> posted_{0}; ///< work posted by runOrPost and not run yet
+  bool writing_ = false; ///< an async_write of the front frame is in flight
   bool closing_ = false; ///< close() requested: finish writes, then shut down
   bool done_ = false;    ///< no more events for this channel
   Inbox::Clock::time_point lastReceive_, lastSend_;

@@ -72,6 +72,41 @@ TEST_CASE("tcp: request and answer frames arrive whole and in order, small and l
   }
 }
 
+TEST_CASE("tcp: frames sent from two threads at once arrive whole, each thread's in order", "[tcp]") {
+  // One thread may write its frame directly while the other holds the handlers' turn and must
+  // post: neither may overtake its own earlier frames. Every fifth frame exceeds the socket buffer,
+  // so some writes finish from the handlers.
+  Link link;
+  constexpr int kFrames = 300;
+  const auto payload = [](std::uint8_t thread, int k) {
+    std::vector<std::uint8_t> bytes(k % 5 == 0 ? std::size_t(3) << 18 : 3 + std::size_t(k % 7), thread);
+    bytes[1] = static_cast<std::uint8_t>(k & 0xff);
+    bytes[2] = static_cast<std::uint8_t>(k >> 8);
+    return bytes;
+  };
+  std::vector<std::thread> senders;
+  for (std::uint8_t thread : {std::uint8_t(1), std::uint8_t(2)})
+    senders.emplace_back([&, thread] {
+      for (int k = 0; k < kFrames; ++k)
+        link.connector->send(protocol::Frame{protocol::MessageType::Advance, payload(thread, k)});
+    });
+  int next[3] = {0, 0, 0};
+  for (int received = 0; received < 2 * kFrames; ++received) {
+    auto frame = link.listenerInbox.pop(in(10000ms));
+    REQUIRE(frame);
+    REQUIRE(frame->kind == Kind::Frame);
+    const auto& bytes = frame->frame.payload;
+    REQUIRE(bytes.size() >= 3);
+    const std::uint8_t thread = bytes[0];
+    REQUIRE((thread == 1 || thread == 2));
+    REQUIRE(bytes == payload(thread, next[thread])); // whole, and the next of its thread
+    ++next[thread];
+  }
+  for (auto& s : senders) s.join();
+  CHECK(next[1] == kFrames);
+  CHECK(next[2] == kFrames);
+}
+
 TEST_CASE("tcp: a frame sent with no wait after it leaves at once (the sending thread writes it)",
           "[tcp]") {
   Link link;
