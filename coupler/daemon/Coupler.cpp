@@ -47,15 +47,24 @@ public:
     // Machine-readable for the launcher; stdout carries nothing else.
     std::printf("@systole progress window=%ld windows=%ld time=%.9g iterations=%ld converged=%d\n",
                 r.window + 1, r.windows, r.time, r.iterations, r.converged ? 1 : 0);
-    std::fflush(stdout);
+    // A flush wakes the launcher; on sub-millisecond windows that cost more than the window
+    // itself (bench/transport, dummies). So at most kFlushEvery apart: a line waits at most
+    // until the first window that ends after that, or the end of the run.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastFlush_ >= kFlushEvery || r.window + 1 == r.windows) {
+      std::fflush(stdout);
+      lastFlush_ = now;
+    }
     log::debug("window ", r.window + 1, "/", r.windows, ": ", r.iterations, " iterations");
   }
   long totalIterations = 0;
 
 private:
+  static constexpr std::chrono::milliseconds kFlushEvery{100};
   io::IterationLog& log_;
   io::WatchPoints& watch_;
   long every_;
+  std::chrono::steady_clock::time_point lastFlush_{};
 };
 
 /// Removes the address file however the run ends, so no participant connects to a dead run.

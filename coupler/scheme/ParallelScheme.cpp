@@ -57,7 +57,7 @@ long ParallelScheme::run() {
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,
                              window, iteration, converged, maxIterations,
-                             std::chrono::duration<double>(Clock::now() - start).count());
+                             std::chrono::duration<double>(Clock::now() - start).count(), unconverged);
     sendAll(window + 1 == windows ? StepAction::Finish : StepAction::NewWindow, window + 1);
   }
   return unconverged;

@@ -73,7 +73,7 @@ long SerialScheme::run() {
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,
                              window, iteration, converged, maxIterations,
-                             std::chrono::duration<double>(Clock::now() - start).count());
+                             std::chrono::duration<double>(Clock::now() - start).count(), unconverged);
 
     const bool last = window + 1 == windows;
     io_.sendStep(first_, stepFor(first_, last ? StepAction::Finish : StepAction::NewWindow,

@@ -39,19 +39,23 @@ void acceptAdvance(std::vector<CouplingData>& data, const std::string& participa
   }
 }
 
-void reportUnconverged(const config::Scene& scene, long window, long maxIterations) {
+void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier) {
   const std::string what = "window " + std::to_string(window + 1) + " did not converge in " +
                            std::to_string(maxIterations) + " iterations";
   if (scene.coupling.abortOnMaxIterations)
     throw Error(what + " (coupling.on-max-iterations: abort); raise coupling.max-iterations "
                        "or use stronger relaxation");
-  log::warning(what, "; moving on (coupling.on-max-iterations: continue)");
+  if (earlier < kLoggedUnconverged - 1)
+    log::warning(what, "; moving on (coupling.on-max-iterations: continue)");
+  else if (earlier == kLoggedUnconverged - 1)
+    log::warning(what, "; moving on (coupling.on-max-iterations: continue); further unconverged "
+                       "windows are not logged, iterations.csv and the run's summary count them");
 }
 
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,
                WindowReport& report, WindowObserver& observer, long window, long iterations,
-               bool converged, long maxIterations, double wallSeconds) {
-  if (!converged) reportUnconverged(scene, window, maxIterations);
+               bool converged, long maxIterations, double wallSeconds, long unconverged) {
+  if (!converged) reportUnconverged(scene, window, maxIterations, unconverged);
   if (control) control->windowDone(converged);
   for (auto& d : data) d.sent = d.output;
   report.window = window;

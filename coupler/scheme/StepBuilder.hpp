@@ -17,13 +17,18 @@ protocol::Step buildStep(const config::Scene& scene, const std::vector<CouplingD
 /// window, presence, size and finiteness. Throws PeerError/DataError naming the participant.
 void acceptAdvance(std::vector<CouplingData>& data, const std::string& participant,
                    const protocol::Advance& advance, long window);
-/// Warns, or throws Error when the scene says on-max-iterations: abort.
-void reportUnconverged(const config::Scene& scene, long window, long maxIterations);
+/// Warns, or throws Error when the scene says on-max-iterations: abort. Only the first
+/// kLoggedUnconverged windows are logged (`earlier` = unconverged windows before this one): a run
+/// that never converges would otherwise log every window, and each line wakes the launcher.
+/// iterations.csv and the run's summary count them all.
+inline constexpr long kLoggedUnconverged = 3;
+void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier);
 /// Ends a window the same way in every scheme: unconverged handling, acceleration bookkeeping
 /// (`control` may be null for explicit schemes), the next window starting from the converged
-/// values (not from a relaxed guess), and the report. Returns 1 if the window did not converge.
+/// values (not from a relaxed guess), and the report. `unconverged`: windows that did not converge
+/// before this one. Returns 1 if this window did not converge.
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,
                WindowReport& report, WindowObserver& observer, long window, long iterations,
-               bool converged, long maxIterations, double wallSeconds);
+               bool converged, long maxIterations, double wallSeconds, long unconverged);
 
 } // namespace systole::scheme

@@ -9,9 +9,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <optional>
+#include <unistd.h>
 
 using namespace systole;
 
@@ -30,6 +32,32 @@ std::string sceneText(const std::string& scheme, const std::string& extra) {
          "    - {data: Pressure, from: A, to: B}\n"
          "    - {data: CrossSectionLength, from: B, to: A}\n" + extra;
 }
+
+/// What this process writes to stderr (the log) while it lives.
+class StderrCapture {
+public:
+  StderrCapture() : file_(std::tmpfile()), saved_(::dup(2)) {
+    std::fflush(stderr);
+    ::dup2(::fileno(file_), 2);
+  }
+  ~StderrCapture() {
+    std::fflush(stderr);
+    ::dup2(saved_, 2);
+    ::close(saved_);
+    std::fclose(file_);
+  }
+  std::string text() {
+    std::fflush(stderr);
+    std::string all;
+    std::rewind(file_);
+    for (int c; (c = std::fgetc(file_)) != EOF;) all += static_cast<char>(c);
+    return all;
+  }
+
+private:
+  std::FILE* file_;
+  int saved_;
+};
 
 /// A writes p = 0.5 a + 1 + t, B writes a = slope p + 2 (per vertex). Records every Step.
 struct FakeParticipants : scheme::SchemeIo {
@@ -157,11 +185,26 @@ TEST_CASE("serial-implicit without relaxation diverges and says so", "[scheme]")
   Fixture quiet(sceneText("serial-implicit",
                           tail + "  divergence: {growing-iterations: 0, growth-factor: 0}\n"));
   quiet.io.slope = -3.0;
-  CHECK(quiet.run() == 5);
+  std::string log;
+  {
+    StderrCapture capture;
+    CHECK(quiet.run() == 5);
+    log = capture.text();
+  }
   for (const auto& r : quiet.recorder.reports) {
     CHECK_FALSE(r.converged);
     CHECK(r.iterations == 20);
   }
+  // Only the first three of the five are logged (each line would wake the launcher); the third
+  // says so.
+  std::size_t lines = 0;
+  for (std::size_t at = log.find("did not converge"); at != std::string::npos;
+       at = log.find("did not converge", at + 1))
+    ++lines;
+  CHECK(lines == 3);
+  CHECK_THAT(log, Catch::Contains("window 3 did not converge in 20 iterations") &&
+                      Catch::Contains("further unconverged windows are not logged"));
+  CHECK_THAT(log, !Catch::Contains("window 4 did not converge"));
 }
 
 TEST_CASE("on-max-iterations: abort stops the run with a message", "[scheme]") {
