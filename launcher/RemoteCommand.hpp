@@ -1,6 +1,6 @@
 #pragma once
 // Starting a process on another host: the scene's `remote-command:` template (ssh-style, e.g.
-// "ssh {host} {command}" or "ip netns exec {host} {command}") filled in for one process. The
+// "ssh {host} {shell-command}" or "ip netns exec {host} {command}") filled in for one process. The
 // environment the process needs (coupler address, run directory, where the run token is) travels
 // on the command line as `env K=V ...`, since ssh does not forward the launcher's environment;
 // the token itself never does (CouplingRun passes SYSTOLE_TOKEN_FILE, see TokenFile).
@@ -18,6 +18,10 @@ struct RemoteCommand {
   std::vector<std::string> words;
 };
 
+/// `word` as a POSIX shell reads it back: as is when it holds only characters no shell treats
+/// specially, else in single quotes (a ' inside becomes '\'').
+std::string shellQuoted(const std::string& word);
+
 /// Splits `templateText` at whitespace (no shell quoting) and resolves its first word. Throws
 /// ConfigError naming `what` when that program cannot be found. (SceneLoader has checked that
 /// {host} and the word {command} are there.)
@@ -30,8 +34,10 @@ struct CommandLine {
 };
 
 /// The command line that runs `executable args...` on `remote.host` with `environment` set:
-/// {host} replaced in every word, the word {command} replaced by
-/// `env K1=V1 ... executable args...`.
+/// {host} replaced in every word, the word {command} replaced by the words
+/// `env K1=V1 ... executable args...`, the word {shell-command} by the same as one word, quoted for
+/// a POSIX shell (ssh joins its arguments and hands them to the remote user's shell, so a path
+/// with a space would otherwise split).
 CommandLine placeOnHost(const RemoteCommand& remote, const std::string& executable,
                         const std::vector<std::string>& args, const Environment& environment);
 

@@ -56,7 +56,7 @@ struct CouplerSettings {
   /// `env SYSTOLE_...=... SOLVER ARGS...`, so the run's address and token file (the token itself
   /// stays off command lines) reach the process even through ssh, which does not forward the
   /// environment. A participant may override it.
-  std::string remoteCommand = "ssh {host} {command}";
+  std::string remoteCommand = "ssh {host} {shell-command}";
 };
 
 struct ParticipantSettings {

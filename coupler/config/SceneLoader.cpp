@@ -129,20 +129,23 @@ std::string loadHost(const Settings& node) {
   return host;
 }
 
-// Split into words like the launcher does: {command} must be a word of its own (it becomes
-// several), {host} may sit inside one (user@{host}).
+// Split into words like the launcher does: {command} or {shell-command}, once, must be a word of
+// its own (the first becomes several words, the second one shell-quoted word); {host} may sit
+// inside one (user@{host}).
 std::string loadRemoteCommand(const Settings& node, const std::string& fallback) {
   const std::string text = node.string(fallback);
   if (!node.present() || !node.isScalar()) return text;
-  bool command = false, misplaced = false;
+  int commands = 0;
+  bool misplaced = false;
   std::istringstream words(text);
   for (std::string word; words >> word;) {
-    if (word == "{command}") command = true;
-    else if (word.find("{command}") != std::string::npos) misplaced = true;
+    if (word == "{command}" || word == "{shell-command}") ++commands;
+    else if (word.find("command}") != std::string::npos) misplaced = true;
   }
-  if (!command || misplaced || text.find("{host}") == std::string::npos) {
-    node.error("expected a command with {host} and {command} as a word of its own, e.g. "
-               "\"ssh {host} {command}\" or \"ip netns exec {host} {command}\", got '" + text + "'");
+  if (commands != 1 || misplaced || text.find("{host}") == std::string::npos) {
+    node.error("expected a command with {host} and one {shell-command} or {command} as a word of its "
+               "own, e.g. \"ssh {host} {shell-command}\" (ssh hands its words to a shell: they need "
+               "quoting) or \"ip netns exec {host} {command}\", got '" + text + "'");
   }
   return text;
 }

@@ -7,6 +7,7 @@
 #include "common/Error.hpp"
 
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <sstream>
 
 using namespace systole;
@@ -21,6 +22,25 @@ TEST_CASE("placeOnHost fills in {host} anywhere and expands the word {command}",
   CHECK(line.args == std::vector<std::string>{"-l", "me", "gw-node7.lan", "env", "SYSTOLE_COUPLER=tcp://10.0.0.1:5",
                                               "SYSTOLE_TOKEN=abc", "/opt/bin/solver", "--scene", "/s.yaml", "--",
                                               "node7"});
+}
+
+TEST_CASE("{shell-command} is one word a shell splits back into the exact arguments",
+          "[launcher][RemoteCommand]") {
+  // What ssh does with it: joins its arguments and runs them with the remote user's shell.
+  const std::vector<std::string> args{"%s|", "a b", "it's", "$HOME", "*", "", "x\"y", "tab\there", "--k=v"};
+  const RemoteCommand remote{"node7", {"/bin/sh", "-c", "{shell-command}"}};
+  const CommandLine line = placeOnHost(remote, "printf", args, {{"SYSTOLE_OUTPUT_DIR", "/runs/my run"}});
+  REQUIRE(line.args.size() == 2);
+  CHECK(line.args[1].find("'SYSTOLE_OUTPUT_DIR=/runs/my run'") != std::string::npos);
+  std::string shell = "/bin/sh -c " + shellQuoted(line.args[1]); // popen adds one more shell
+  std::FILE* pipe = ::popen(shell.c_str(), "r");
+  REQUIRE(pipe);
+  std::string out;
+  for (int c; (c = std::fgetc(pipe)) != EOF;) out += static_cast<char>(c);
+  CHECK(::pclose(pipe) == 0);
+  CHECK(out == "a b|it's|$HOME|*||x\"y|tab\there|--k=v|");
+  CHECK(shellQuoted("plain/path-1.yaml") == "plain/path-1.yaml");
+  CHECK(shellQuoted("") == "''");
 }
 
 TEST_CASE("makeRemoteCommand resolves the template's program and names it when missing",

@@ -48,20 +48,20 @@ std::string errorOf(const std::string& text) {
 TEST_CASE("host and remote-command keys load, per participant and for the coupler", "[scene][hosts]") {
   const Scene s = loadSceneFromString(
       scene("coupler: {host: head, listen: 'tcp://10.77.0.1:0', remote-command: 'ip netns exec {host} {command}'}\n",
-            "    host: node1\n", "    host: me@node2\n    remote-command: ssh -p 2222 {host} {command}\n"),
+            "    host: node1\n", "    host: me@node2\n    remote-command: ssh -p 2222 {host} {shell-command}\n"),
       "t.yaml");
   CHECK(s.coupler.host == "head");
   CHECK(s.coupler.remoteCommand == "ip netns exec {host} {command}");
   CHECK(s.participants.at("Fluid").host == "node1");
   CHECK(s.participants.at("Fluid").remoteCommand.empty()); // falls back to the coupler's
   CHECK(s.participants.at("Solid").host == "me@node2");
-  CHECK(s.participants.at("Solid").remoteCommand == "ssh -p 2222 {host} {command}");
+  CHECK(s.participants.at("Solid").remoteCommand == "ssh -p 2222 {host} {shell-command}");
 }
 
 TEST_CASE("without hosts everything runs on the launcher's host, over loopback", "[scene][hosts]") {
   const Scene s = loadSceneFromString(scene(""), "t.yaml");
   CHECK(s.coupler.host.empty());
-  CHECK(s.coupler.remoteCommand == "ssh {host} {command}");
+  CHECK(s.coupler.remoteCommand == "ssh {host} {shell-command}");
   CHECK(s.participants.at("Fluid").host.empty());
   // All on one (remote) host: loopback is fine there too.
   CHECK_NOTHROW(loadSceneFromString(scene("coupler: {host: a}\n", "    host: a\n", "    host: a\n"), "t.yaml"));
@@ -91,8 +91,13 @@ TEST_CASE("bad host and remote-command values are named with their line", "[scen
         "t.yaml:7: participants.Fluid.host: expected a host name (letters, digits, '.', '-', '_', '@', "
         "':'), got 'two words'");
   CHECK(errorOf(scene("coupler: {remote-command: 'ssh {host}'}\n")) ==
-        "t.yaml:15: coupler.remote-command: expected a command with {host} and {command} as a word of "
-        "its own, e.g. \"ssh {host} {command}\" or \"ip netns exec {host} {command}\", got 'ssh {host}'");
+        "t.yaml:15: coupler.remote-command: expected a command with {host} and one {shell-command} or "
+        "{command} as a word of its own, e.g. \"ssh {host} {shell-command}\" (ssh hands its words to a "
+        "shell: they need quoting) or \"ip netns exec {host} {command}\", got 'ssh {host}'");
+  CHECK_THAT(errorOf(scene("", "    remote-command: ssh {host} {command} {shell-command}\n")),
+             Catch::StartsWith("t.yaml:7: participants.Fluid.remote-command: expected a command with"));
+  CHECK_THAT(errorOf(scene("", "    remote-command: ssh {host} x{shell-command}\n")),
+             Catch::StartsWith("t.yaml:7: participants.Fluid.remote-command: expected a command with"));
   CHECK_THAT(errorOf(scene("", "    remote-command: \"sh -c '{command}' {host}\"\n")),
              Catch::StartsWith("t.yaml:7: participants.Fluid.remote-command: expected a command with"));
   CHECK_THAT(errorOf(scene("", "    remote-command: ssh node {command}\n")),
