@@ -45,9 +45,15 @@ systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_
   TIMEOUT 480)
 systole_test(stability LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS stability)
 
-# Transport (issue 8): the transport-independent integration cases ([transport]) once more over MPI
-# ports. Open MPI refuses to run as root without the two ALLOW variables (harmless otherwise).
+# Transport (issue 8): the transport-independent integration cases ([transport]) once more over
+# Unix-domain sockets and once more over MPI ports. Open MPI refuses to run as root without the
+# two ALLOW variables (harmless otherwise).
 if(TARGET test_integration)
+  # EXTRA_ARGS (Catch's --name, cosmetic) tells the two apart: Catch.cmake names its files by a
+  # hash of TEST_SPEC and EXTRA_ARGS only, so the second registration would replace the first.
+  catch_discover_tests(test_integration TEST_SPEC "[transport]" TEST_PREFIX "integration/unix/"
+    EXTRA_ARGS --name unix
+    PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "SYSTOLE_TEST_TRANSPORT=unix")
   # One mpi-port case at a time (RESOURCE_LOCK): with Open MPI 4.1.4, two runs whose couplers
   # and participants start at the same moment on one machine hang in MPI_Comm_connect or
   # MPI_Finalize (measured: 7 of 12 simultaneous runs failed, 0 of 8 runs alone under the same load).

@@ -10,7 +10,7 @@
 #include "common/transport/MpiEngine.hpp"
 #include "common/transport/MpiPortChannel.hpp"
 #include "common/transport/OmpiServer.hpp"
-#include "common/transport/TcpChannel.hpp"
+#include "common/transport/SocketChannel.hpp"
 
 #include <cmath>
 #include <map>
@@ -169,8 +169,8 @@ public:
                                            run + "/.systole/mpi-connect.lock", &connectLock);
     } else {
       io_.emplace(inbox_);
-      channel_ = transport::connectTcp(io_->context(), where.address, inbox_, options,
-                                       scene_.coupler.connectTimeout);
+      channel_ = transport::connectSocket(io_->context(), where.address, inbox_, options,
+                                          scene_.coupler.connectTimeout);
     }
     channel_->send(protocol::encode(protocol::Hello{name_, rank_, size_, where.token, scene_.name}));
     const protocol::Welcome welcome = protocol::decodeWelcome(awaitFrame());

@@ -4,15 +4,19 @@
 #include "common/transport/IoThread.hpp"
 #include "common/transport/MpiEngine.hpp"
 #include "common/transport/MpiPortChannel.hpp"
-#include "common/transport/TcpChannel.hpp"
+#include "common/transport/SocketChannel.hpp"
 
+#include <boost/asio/local/stream_protocol.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
 
 #include <algorithm>
 #include <barrier>
 #include <cstring>
+#include <filesystem>
 #include <map>
+#include <type_traits>
+#include <unistd.h>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -77,46 +81,62 @@ double exchange(transport::Inbox& inbox, transport::Channel& channel, std::size_
   return median(times);
 }
 
+/// A plain blocking socket ping-pong of `bytes` there and back; seconds, median of `repeat`.
+template <typename Protocol>
+double rawPingPong(const typename Protocol::endpoint& where, std::size_t bytes, int repeat) {
+  asio::io_context io;
+  typename Protocol::acceptor acceptor(io, where);
+  const auto noDelay = [](typename Protocol::socket& s) {
+    if constexpr (std::is_same_v<Protocol, tcp>) s.set_option(tcp::no_delay(true));
+  };
+  std::thread server([&] {
+    typename Protocol::socket s = acceptor.accept();
+    noDelay(s);
+    std::vector<char> buffer(bytes);
+    for (int k = 0; k < repeat + 1; ++k) {
+      asio::read(s, asio::buffer(buffer));
+      asio::write(s, asio::buffer(buffer));
+    }
+  });
+  typename Protocol::socket c(io);
+  c.connect(acceptor.local_endpoint());
+  noDelay(c);
+  std::vector<char> buffer(bytes, 1);
+  std::vector<double> times;
+  for (int k = 0; k < repeat + 1; ++k) {
+    const auto start = Clock::now();
+    asio::write(c, asio::buffer(buffer));
+    asio::read(c, asio::buffer(buffer));
+    if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  server.join();
+  return median(times);
+}
+
 } // namespace
 
-Timing timeTcp(std::size_t vertices, int repeat) {
+Timing timeSocket(const std::string& kind, std::size_t vertices, int repeat) {
   Timing t;
   const std::size_t bytes = 3 * vertices * sizeof(double);
-  { // raw: a plain blocking socket ping-pong
-    asio::io_context io;
-    tcp::acceptor acceptor(io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-    std::thread server([&] {
-      tcp::socket s = acceptor.accept();
-      s.set_option(tcp::no_delay(true));
-      std::vector<char> buffer(bytes);
-      for (int k = 0; k < repeat + 1; ++k) {
-        asio::read(s, asio::buffer(buffer));
-        asio::write(s, asio::buffer(buffer));
-      }
-    });
-    tcp::socket c(io);
-    c.connect(acceptor.local_endpoint());
-    c.set_option(tcp::no_delay(true));
-    std::vector<char> buffer(bytes, 1);
-    std::vector<double> times;
-    for (int k = 0; k < repeat + 1; ++k) {
-      const auto start = Clock::now();
-      asio::write(c, asio::buffer(buffer));
-      asio::read(c, asio::buffer(buffer));
-      if (k > 0) times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    server.join();
-    t.raw = median(times);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("systole-bench-" + std::to_string(::getpid()) + ".sock")).string();
+  std::filesystem::remove(path);
+  if (kind == "unix") {
+    t.raw = rawPingPong<asio::local::stream_protocol>(path, bytes, repeat);
+    std::filesystem::remove(path);
+  } else {
+    t.raw = rawPingPong<tcp>(tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0), bytes, repeat);
   }
   { // the coupling channel: frames, encode/decode, an IoThread per end (as in two processes)
     transport::ChannelOptions options;
     transport::Inbox couplerInbox, participantInbox;
     transport::IoThread couplerIo(couplerInbox), participantIo(participantInbox);
-    transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
-    auto channel = transport::connectTcp(participantIo.context(), listener.address(), participantInbox,
-                                         options, 10);
+    transport::SocketListener listener(couplerIo.context(), kind == "unix" ? "unix:" + path : "tcp://127.0.0.1:0",
+                                       couplerInbox, options);
+    auto channel = transport::connectSocket(participantIo.context(), listener.address(), participantInbox,
+                                            options, 10);
     auto connected = couplerInbox.pop(Clock::now() + std::chrono::seconds(10));
-    if (!connected || !connected->channel) throw std::runtime_error("bench: no TCP connection");
+    if (!connected || !connected->channel) throw std::runtime_error("bench: no " + kind + " connection");
     std::thread coupler([&] { echo(couplerInbox, *connected->channel); });
     t.coupler = exchange(participantInbox, *channel, vertices, repeat);
     coupler.join();
@@ -132,10 +152,10 @@ double timeTwoRanks(std::size_t vertices, int repeat, bool gather) {
   transport::ChannelOptions options;
   transport::Inbox couplerInbox, inbox0, inbox1;
   transport::IoThread couplerIo(couplerInbox), io0(inbox0), io1(inbox1);
-  transport::TcpListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
-  auto c0 = transport::connectTcp(io0.context(), listener.address(), inbox0, options, 10);
-  std::shared_ptr<transport::TcpChannel> c1;
-  if (!gather) c1 = transport::connectTcp(io1.context(), listener.address(), inbox1, options, 10);
+  transport::SocketListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
+  auto c0 = transport::connectSocket(io0.context(), listener.address(), inbox0, options, 10);
+  std::shared_ptr<transport::SocketChannel> c1;
+  if (!gather) c1 = transport::connectSocket(io1.context(), listener.address(), inbox1, options, 10);
   std::vector<std::shared_ptr<transport::Channel>> accepted;
   for (int k = 0; k < (gather ? 1 : 2); ++k) {
     auto e = couplerInbox.pop(Clock::now() + std::chrono::seconds(10));

@@ -4,6 +4,7 @@
 // coupler, and a Step with a block of the same size back. The raw baselines move the same bytes
 // the same way (there and back) with nothing but the transport.
 #include <cstddef>
+#include <string>
 
 namespace systole::bench {
 
@@ -13,8 +14,9 @@ struct Timing {
   double coupler = 0.0;
 };
 
-/// Both ends in this process, on two threads, over 127.0.0.1.
-Timing timeTcp(std::size_t vertices, int repeat);
+/// Both ends in this process, on two threads, over a stream socket: `kind` "tcp" (127.0.0.1) or
+/// "unix" (a Unix-domain socket in the temporary directory).
+Timing timeSocket(const std::string& kind, std::size_t vertices, int repeat);
 
 /// A participant on 2 ranks, `vertices` split in halves, over TCP loopback (each rank and the
 /// coupler end on their own threads and IoThreads). `gather`: rank 1 sends its half to rank 0

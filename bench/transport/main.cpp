@@ -1,13 +1,14 @@
 // systole-bench-transport: exchange latency and bandwidth of the coupling transports.
 //   systole-bench-transport [--csv FILE] [--max VERTICES]
 // Rows (CSV columns transport,vertices,raw_s,coupler_s,ratio):
-//   tcp, mpi-port   one exchange (Advance of n x 3 doubles out, Step of the same back, protocol
-//                   encode/decode and the channel's IoThread included) against the raw ping-pong
-//                   of the same bytes in the same run (plain socket / plain MPI_Send). Median.
+//   tcp, unix, mpi-port   one exchange (Advance of n x 3 doubles out, Step of the same back,
+//                   protocol encode/decode and the channel's IoThread included) against the raw
+//                   ping-pong of the same bytes in the same run (plain TCP or Unix-domain socket /
+//                   plain MPI_Send). Median.
 //   2ranks-gather-tcp, 2ranks-each-tcp   a participant on 2 ranks (halves of n) over TCP: rank 0
 //                   gathers and talks alone, or each rank talks (what ParticipantHub does);
 //                   raw_s = the 1-rank tcp exchange of the same n, coupler_s = the 2-rank one.
-//   dummies-tcp, dummies-mpi-port   `systole run` of the solver dummies, 1000 windows x 2
+//   dummies-tcp, dummies-unix, dummies-mpi-port   `systole run` of the solver dummies, 1000 windows x 2
 //                   iterations: coupler_s = coupler wall time per iteration (sum of the windows'
 //                   wall_s over all iterations), raw_s = the reference library's 0.21 ms per
 //                   iteration on the same case; target ratio <= 0.5.
@@ -72,7 +73,7 @@ double dummiesPerIteration(const std::string& listen) {
   // Convergence is unreachable, so every window takes max-iterations = 2 iterations.
   std::ofstream(dir / "scene.yaml")
       << "scene: bench-dummies\ntime: {window: 0.001, end: 1.0}\n"
-      << "coupler: {listen: " << (listen == "tcp" ? "tcp://127.0.0.1:0" : "mpi-port") << "}\n"
+      << "coupler: {listen: " << (listen == "tcp" ? "tcp://127.0.0.1:0" : listen) << "}\n"
       << "participants:\n"
       << "  DummyCpp: {solver: systole-dummy-cpp, mesh: DummyCpp-Mesh, args: [--scene, '{scene}', "
          "--participant, '{participant}', --check-fixed-point, 'no']}\n"
@@ -124,10 +125,11 @@ int main(int argc, char** argv) {
   }
 
   std::vector<Row> rows;
-  for (std::size_t n : sizes(max)) {
-    const bench::Timing t = bench::timeTcp(n, repeatFor(n));
-    rows.push_back({"tcp", n, t.raw, t.coupler});
-  }
+  for (const std::string kind : {"tcp", "unix"})
+    for (std::size_t n : sizes(max)) {
+      const bench::Timing t = bench::timeSocket(kind, n, repeatFor(n));
+      rows.push_back({kind, n, t.raw, t.coupler});
+    }
   const std::string mpiFile = (fs::temp_directory_path() / "systole-bench-transport-mpi.txt").string();
   const std::string mpirun = "mpirun -np 2 --oversubscribe " + self() + " --mpi-worker " + mpiFile +
                              " --max " + std::to_string(max) + " > /dev/null 2>&1";
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
     rows.push_back({"2ranks-each-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), false)});
   }
   const double reference = 0.21e-3; // reference library, solver dummies, per iteration
-  for (const std::string listen : {"tcp", "mpi-port"})
+  for (const std::string listen : {"tcp", "unix", "mpi-port"})
     rows.push_back({"dummies-" + listen, 10, reference, dummiesPerIteration(listen)});
 
   std::printf("%-18s %9s %12s %12s %7s %12s\n", "transport", "vertices", "raw [s]", "coupler [s]",

@@ -3,6 +3,7 @@
 #include "../Error.hpp"
 
 #include <charconv>
+#include <sys/un.h>
 
 namespace systole::transport {
 
@@ -23,6 +24,19 @@ TcpAddress TcpAddress::parse(const std::string& text) {
   if (ec != std::errc() || end != port.data() + port.size() || value > 65535)
     return fail("port '" + port + "' is not a number in 0..65535");
   address.port = static_cast<unsigned short>(value);
+  return address;
+}
+
+UnixAddress UnixAddress::parse(const std::string& text) {
+  if (!matches(text)) throw ConfigError("address '" + text + "': unknown scheme (expected unix:PATH)");
+  UnixAddress address{text.substr(std::char_traits<char>::length(kScheme))};
+  if (address.path.empty()) throw ConfigError("address '" + text + "': no path (expected unix:PATH)");
+  constexpr std::size_t room = sizeof(sockaddr_un::sun_path) - 1;
+  if (address.path.size() > room)
+    throw ConfigError("socket path " + address.path + " has " + std::to_string(address.path.size()) +
+                      " characters, over the " + std::to_string(room) +
+                      " a Unix socket address holds; use a shorter output.dir, or listen on "
+                      "tcp://127.0.0.1:0");
   return address;
 }
 

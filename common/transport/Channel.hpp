@@ -1,10 +1,11 @@
 #pragma once
-// One connection to one peer, whatever carries it (TCP socket now, MPI port later). Received
+// One connection to one peer, whatever carries it (a TCP or Unix-domain socket, an MPI port). Received
 // frames and the end of the connection arrive as Events in an Inbox, so a process waits on all its
 // peers at once; sends are asynchronous and thread-safe. Heartbeats are handled here and never
 // reach the Inbox.
 #include "../protocol/Frame.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -13,6 +14,12 @@
 namespace systole::transport {
 
 using ChannelId = std::uint64_t;
+
+/// Channel ids unique within the process, whatever the transport.
+inline ChannelId nextChannelId() {
+  static std::atomic<ChannelId> next{1};
+  return next++;
+}
 
 struct ChannelOptions {
   std::size_t maxPayload = protocol::kDefaultMaxPayload;

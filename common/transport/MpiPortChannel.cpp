@@ -1,7 +1,6 @@
 #include "MpiPortChannel.hpp"
 
 #include "MpiEngine.hpp"
-#include "TcpChannel.hpp"
 #include "../Error.hpp"
 
 #include <cerrno>

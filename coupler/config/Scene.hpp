@@ -42,8 +42,10 @@ struct TimeSettings {
 };
 
 struct CouplerSettings {
-  /// tcp://HOST:PORT (port 0: any free port), or `mpi-port`: an MPI port opened by the coupler
-  /// (MPI_Open_port), found through an ompi-server the coupler starts in the run directory.
+  /// tcp://HOST:PORT (port 0: any free port); `unix`: a Unix-domain socket in the run directory
+  /// (all processes on the coupler's host; cheaper per message than loopback TCP); or `mpi-port`:
+  /// an MPI port opened by the coupler (MPI_Open_port), found through an ompi-server the coupler
+  /// starts in the run directory.
   std::string listen = "tcp://127.0.0.1:0";
   double connectTimeout = 30.0;  ///< [s] wait for all participants at start
   double peerTimeout = 60.0;     ///< [s] silence (no frame, not even a heartbeat) that counts as lost

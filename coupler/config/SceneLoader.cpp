@@ -155,9 +155,9 @@ void loadCoupler(const Settings& coupler, CouplerSettings& out) {
   out.remoteCommand = loadRemoteCommand(coupler.child("remote-command"), out.remoteCommand);
   const Settings listen = coupler.child("listen");
   out.listen = listen.string(out.listen);
-  if (listen.isScalar() && out.listen != "mpi-port" && !isListenAddress(out.listen)) {
+  if (listen.isScalar() && out.listen != "mpi-port" && out.listen != "unix" && !isListenAddress(out.listen)) {
     listen.error("expected tcp://HOST:PORT with PORT in 0..65535 (e.g. tcp://127.0.0.1:0 for any "
-                 "free port), got '" + out.listen + "'");
+                 "free port), unix or mpi-port, got '" + out.listen + "'");
   }
   out.connectTimeout = coupler.number("connect-timeout", out.connectTimeout, Range::positive());
   out.peerTimeout = coupler.number("peer-timeout", out.peerTimeout, Range::positive());
@@ -268,7 +268,7 @@ void loadParticipants(const Settings& participants, Scene& scene) {
 // An address only the coupler's own host can reach (loopback), or one that names no host at all
 // (a wildcard bind reports 0.0.0.0), cannot be handed to a participant elsewhere.
 bool reachableFromOtherHosts(const std::string& listen) {
-  if (listen == "mpi-port") return false;
+  if (listen == "mpi-port" || listen == "unix") return false;
   const std::string host = listen.substr(6, listen.rfind(':') - 6);
   return host != "localhost" && host.rfind("127.", 0) != 0 && host != "[::1]" && host != "0.0.0.0" &&
          host != "[::]";
@@ -284,8 +284,8 @@ void checkPlacement(const Settings& root, const Scene& scene) {
                               (participant.host.empty() ? "the launcher's host" : "host '" + participant.host + "'") +
                               ", the coupler on " +
                               (scene.coupler.host.empty() ? "the launcher's host" : "host '" + scene.coupler.host + "'");
-    const std::string fix = scene.coupler.listen == "mpi-port"
-                                ? "mpi-port works on one host only; use tcp://ADDRESS:0"
+    const std::string fix = scene.coupler.listen == "mpi-port" || scene.coupler.listen == "unix"
+                                ? scene.coupler.listen + " works on one host only; use tcp://ADDRESS:0"
                                 : "listen on an address of the coupler's host the others can reach, e.g. "
                                   "tcp://10.77.0.1:0";
     const Settings host = root.child("participants").child(name).child("host");

@@ -10,7 +10,8 @@
 #include "common/transport/IoThread.hpp"
 #include "common/transport/MpiPortChannel.hpp"
 #include "common/transport/OmpiServer.hpp"
-#include "common/transport/TcpChannel.hpp"
+#include "common/transport/Address.hpp"
+#include "common/transport/SocketChannel.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -116,7 +117,7 @@ int Coupler::run() {
   fs::create_directories(outDir + "/.systole");
 
   transport::Inbox inbox; // before the IoThread, which delivers into it until it is gone
-  std::optional<transport::IoThread> tcpIo; // tcp only
+  std::optional<transport::IoThread> socketIo; // tcp and unix
   transport::ChannelOptions options;
   options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
   options.heartbeat = scene_.coupler.heartbeat;
@@ -135,9 +136,12 @@ int Coupler::run() {
     }
     listenerPtr = std::make_unique<transport::MpiPortListener>(inbox, options, ranks);
   } else {
-    tcpIo.emplace(inbox);
-    listenerPtr = std::make_unique<transport::TcpListener>(tcpIo->context(), scene_.coupler.listen,
-                                                           inbox, options);
+    // unix: a socket file beside the address file, which only processes of this host can reach.
+    const std::string address = scene_.coupler.listen == "unix"
+                                    ? transport::UnixAddress{fs::absolute(outDir) / ".systole/coupler.sock"}.toString()
+                                    : scene_.coupler.listen;
+    socketIo.emplace(inbox);
+    listenerPtr = std::make_unique<transport::SocketListener>(socketIo->context(), address, inbox, options);
   }
   transport::Listener& listener = *listenerPtr;
 

@@ -7,7 +7,7 @@ using namespace systole::test;
 
 TEST_CASE("solver dummies C++ <-> C couple implicitly through `systole run`",
           "[integration][transport]") {
-  const std::string out = freshDir(overMpiPort() ? "dummies-mpi" : "dummies");
+  const std::string out = freshDir("dummies" + transportSuffix());
   auto run = runToEnd(bin("systole"), {"run", sceneFor(source("configs/solverdummies.yaml"), out)},
                       {{"SYSTOLE_OUTPUT_DIR", out}}, 60);
   INFO(run.out << run.err);

@@ -16,7 +16,7 @@ namespace launcher = systole::launcher;
 namespace {
 launcher::Environment envFor(const std::string& out) { return {{"SYSTOLE_OUTPUT_DIR", out}}; }
 /// A directory per test and transport, so the TCP and mpi-port variants may run in parallel.
-std::string dirFor(const std::string& name) { return freshDir(overMpiPort() ? name + "-mpi" : name); }
+std::string dirFor(const std::string& name) { return freshDir(name + transportSuffix()); }
 
 std::vector<std::string> participantArgs(const std::string& scene, const std::string& name) {
   return {"--scene", scene, "--participant", name};
@@ -138,7 +138,7 @@ TEST_CASE("participants that never come: the coupler names them after connect-ti
   const std::string out = dirFor("never");
   const std::string scene = out + "/scene.yaml";
   std::ofstream(scene) << "scene: lonely\ntime: {window: 1, end: 1}\ncoupler: {connect-timeout: 1"
-                       << (overMpiPort() ? ", listen: mpi-port" : "") << "}\n"
+                       << (testTransport() == "tcp" ? "" : ", listen: " + testTransport()) << "}\n"
                           "participants:\n  A: {solver: a, mesh: MA}\n  B: {solver: b, mesh: MB}\n"
                           "coupling:\n  scheme: serial-explicit\n  order: [A, B]\n  exchange:\n"
                           "    - {data: Pressure, from: A, to: B}\n";

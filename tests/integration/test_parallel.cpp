@@ -37,9 +37,9 @@ launcher::Environment mpiEnvironment(const std::string& out) {
 std::string runScene(const std::string& name, const std::string& sceneText, std::string& log,
                      bool dummies = true) {
   const std::string out =
-      freshDir(name + (overMpiPort() ? "-mpi-" : "-") + std::to_string(::getpid()));
+      freshDir(name + transportSuffix() + "-" + std::to_string(::getpid()));
   const std::string scene = out + "/scene.yaml";
-  std::ofstream(scene) << (overMpiPort() ? withMpiPort(sceneText) : sceneText);
+  std::ofstream(scene) << withTestTransport(sceneText);
   auto run = runToEnd(bin("systole"), {"run", scene}, mpiEnvironment(out), 90);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

@@ -33,7 +33,7 @@ double analyticEquilibrium(const std::string& scenePath) {
 
 TEST_CASE("rigid hinged plate couples implicitly and settles at the analytic equilibrium",
           "[integration][rigid][transport]") {
-  const std::string out = freshDir(overMpiPort() ? "rigid-coupled-mpi" : "rigid-coupled");
+  const std::string out = freshDir("rigid-coupled" + transportSuffix());
   const std::string scene = sceneFor(source("tests/integration/scenes/rigid-hinged-plate-coupled.yaml"), out);
   auto check = runToEnd(bin("systole"), {"check", scene}, {}, 30);
   INFO(check.out << check.err);

@@ -107,7 +107,7 @@ std::vector<systole::fluid::TubeSnapshot> runStaggered(const std::string& scene,
 
 TEST_CASE("tube-1d serial-explicit: the staggered scheme exactly, and near the monolithic reference",
           "[integration][tube][transport]") {
-  const std::string out = freshDir(overMpiPort() ? "tube-explicit-mpi" : "tube-explicit");
+  const std::string out = freshDir("tube-explicit" + transportSuffix());
   const std::string scene = sceneFor(source("tests/integration/scenes/tube-explicit.yaml"), out);
   auto run = runToEnd(bin("systole"), {"run", scene}, {{"SYSTOLE_OUTPUT_DIR", out}}, 120);
   INFO(run.out << run.err);

@@ -84,6 +84,8 @@ TEST_CASE("a participant on another host than the coupler needs a reachable list
              Catch::Contains("coupler.listen is 'tcp://0.0.0.0:0'"));
   CHECK_THAT(errorOf(scene("coupler: {listen: mpi-port}\n", "    host: n\n")),
              Catch::Contains("mpi-port works on one host only; use tcp://ADDRESS:0"));
+  CHECK_THAT(errorOf(scene("coupler: {listen: unix}\n", "    host: n\n")),
+             Catch::Contains("unix works on one host only; use tcp://ADDRESS:0"));
 }
 
 TEST_CASE("bad host and remote-command values are named with their line", "[scene][hosts]") {

@@ -161,12 +161,12 @@ TEST_CASE("values out of range", "[scene][errors]") {
 
 TEST_CASE("coupler addresses and timeouts", "[scene][errors]") {
   for (const char* bad : {"127.0.0.1:80", "tcp://127.0.0.1", "tcp://:80", "tcp://host:65536",
-                          "tcp://host:http", "tcp://ho st:1", "tcp://[zz::1]:1"}) {
+                          "tcp://host:http", "tcp://ho st:1", "tcp://[zz::1]:1", "unix:/tmp/x.sock"}) {
     CHECK(errorOf(edited("", "", std::string("coupler: {listen: '") + bad + "'}\n")) ==
           std::string("t.yaml:20: coupler.listen: expected tcp://HOST:PORT with PORT in 0..65535 "
-                      "(e.g. tcp://127.0.0.1:0 for any free port), got '") + bad + "'");
+                      "(e.g. tcp://127.0.0.1:0 for any free port), unix or mpi-port, got '") + bad + "'");
   }
-  for (const char* good : {"tcp://localhost:65535", "tcp://[::1]:0", "tcp://10.0.0.2:7000"}) {
+  for (const char* good : {"tcp://localhost:65535", "tcp://[::1]:0", "tcp://10.0.0.2:7000", "unix", "mpi-port"}) {
     const Scene s =
         loadSceneFromString(edited("", "", std::string("coupler: {listen: '") + good + "'}\n"), "t");
     CHECK(s.coupler.listen == good);

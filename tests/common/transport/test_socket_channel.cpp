@@ -1,16 +1,19 @@
-// TCP channels and the thread that runs their handlers: frames arrive whole and in order when the
-// waiting thread runs the handlers itself; heartbeats and the watchdog go on while nobody waits;
-// a silent or closed peer is reported; an event from another thread ends a wait at once.
+// Socket channels (TCP and Unix-domain) and the thread that runs their handlers: frames arrive
+// whole and in order when the waiting thread runs the handlers itself; heartbeats and the watchdog
+// go on while nobody waits; a silent or closed peer is reported; an event from another thread ends
+// a wait at once; bad unix: addresses are named.
 #include "common/protocol/Messages.hpp"
 #include "common/transport/Address.hpp"
 #include "common/transport/IoThread.hpp"
-#include "common/transport/TcpChannel.hpp"
+#include "common/transport/SocketChannel.hpp"
 
 #include <boost/asio/connect.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <thread>
+#include <unistd.h>
 
 using namespace systole;
 using namespace systole::transport;
@@ -20,12 +23,21 @@ using Kind = Event::Kind;
 namespace {
 Inbox::Clock::time_point in(std::chrono::milliseconds ms) { return Inbox::Clock::now() + ms; }
 
+/// A listen address of `kind` ("tcp" or "unix") no other test process uses.
+std::string listenAddress(const std::string& kind) {
+  if (kind == "tcp") return "tcp://127.0.0.1:0";
+  static int count = 0;
+  return "unix:" + (std::filesystem::temp_directory_path() /
+                    ("systole-test-" + std::to_string(::getpid()) + "-" + std::to_string(++count) + ".sock"))
+                       .string();
+}
+
 /// Two ends in this process, each with its own Inbox and IoThread as in two processes.
 struct Link {
-  explicit Link(ChannelOptions options = {})
+  explicit Link(const std::string& kind = "tcp", ChannelOptions options = {})
       : listenerIo(listenerInbox), connectorIo(connectorInbox),
-        listener(listenerIo.context(), "tcp://127.0.0.1:0", listenerInbox, options) {
-    connector = connectTcp(connectorIo.context(), listener.address(), connectorInbox, options, 5);
+        listener(listenerIo.context(), listenAddress(kind), listenerInbox, options) {
+    connector = connectSocket(connectorIo.context(), listener.address(), connectorInbox, options, 5);
     auto connected = listenerInbox.pop(in(5000ms));
     REQUIRE(connected);
     REQUIRE(connected->kind == Kind::Connected);
@@ -37,7 +49,7 @@ struct Link {
   }
   Inbox listenerInbox, connectorInbox;
   IoThread listenerIo, connectorIo;
-  TcpListener listener;
+  SocketListener listener;
   std::shared_ptr<Channel> connector, accepted;
 };
 
@@ -46,8 +58,10 @@ protocol::Frame numbered(std::uint8_t k, std::size_t bytes) {
 }
 } // namespace
 
-TEST_CASE("tcp: request and answer frames arrive whole and in order, small and large", "[tcp]") {
-  Link link;
+TEST_CASE("socket: request and answer frames arrive whole and in order, small and large", "[tcp]") {
+  const std::string kind = GENERATE(as<std::string>{}, "tcp", "unix");
+  INFO(kind);
+  Link link(kind);
   for (std::size_t bytes : {std::size_t(0), std::size_t(10), std::size_t(3 << 20)}) {
     for (std::uint8_t k = 0; k < 20; ++k) {
       link.connector->send(numbered(k, bytes));
@@ -72,11 +86,13 @@ TEST_CASE("tcp: request and answer frames arrive whole and in order, small and l
   }
 }
 
-TEST_CASE("tcp: frames sent from two threads at once arrive whole, each thread's in order", "[tcp]") {
+TEST_CASE("socket: frames sent from two threads at once arrive whole, each thread's in order", "[tcp]") {
   // One thread may write its frame directly while the other holds the handlers' turn and must
   // post: neither may overtake its own earlier frames. Every fifth frame exceeds the socket buffer,
   // so some writes finish from the handlers.
-  Link link;
+  const std::string kind = GENERATE(as<std::string>{}, "tcp", "unix");
+  INFO(kind);
+  Link link(kind);
   constexpr int kFrames = 300;
   const auto payload = [](std::uint8_t thread, int k) {
     std::vector<std::uint8_t> bytes(k % 5 == 0 ? std::size_t(3) << 18 : 3 + std::size_t(k % 7), thread);
@@ -122,7 +138,7 @@ TEST_CASE("tcp: heartbeats keep an idle link alive while neither side waits", "[
   ChannelOptions options;
   options.heartbeat = 0.05;
   options.peerTimeout = 0.4;
-  Link link(options);
+  Link link("tcp", options);
   std::this_thread::sleep_for(1500ms); // both "solvers" compute: nobody pops for 3 peer-timeouts
   for (Inbox* inbox : {&link.listenerInbox, &link.connectorInbox}) {
     auto event = inbox->pop(in(100ms));
@@ -140,7 +156,7 @@ TEST_CASE("tcp: a peer that stops sending is reported within peer-timeout", "[tc
   options.peerTimeout = 0.5;
   Inbox inbox;
   IoThread io(inbox);
-  TcpListener listener(io.context(), "tcp://127.0.0.1:0", inbox, options);
+  SocketListener listener(io.context(), "tcp://127.0.0.1:0", inbox, options);
   // A raw socket: connected, but never a byte (a frozen process).
   boost::asio::io_context rawIo;
   boost::asio::ip::tcp::socket silent(rawIo);
@@ -159,8 +175,10 @@ TEST_CASE("tcp: a peer that stops sending is reported within peer-timeout", "[tc
   CHECK(after < options.peerTimeout + 1.0);
 }
 
-TEST_CASE("tcp: a peer that closes is reported as Closed", "[tcp]") {
-  Link link;
+TEST_CASE("socket: a peer that closes is reported as Closed", "[tcp]") {
+  const std::string kind = GENERATE(as<std::string>{}, "tcp", "unix");
+  INFO(kind);
+  Link link(kind);
   link.connector->close();
   auto event = link.listenerInbox.pop(in(5000ms));
   REQUIRE(event);
@@ -180,4 +198,30 @@ TEST_CASE("an event pushed by another thread ends a wait that runs the handlers"
   REQUIRE(event);
   CHECK(event->id == 42);
   CHECK(Inbox::Clock::now() - start < 5000ms);
+}
+
+TEST_CASE("unix: the socket file is removed when the listener stops; bad paths are named",
+          "[tcp]") {
+  const std::string address = listenAddress("unix");
+  const std::string path = UnixAddress::parse(address).path;
+  {
+    Inbox inbox;
+    IoThread io(inbox);
+    SocketListener listener(io.context(), address, inbox, {});
+    CHECK(listener.address() == address);
+    CHECK(std::filesystem::exists(path));
+    auto channel = connectSocket(io.context(), address, inbox, {}, 5);
+    channel->close();
+  }
+  CHECK_FALSE(std::filesystem::exists(path));
+  const std::string deep = "unix:/tmp/" + std::string(120, 'd') + "/coupler.sock";
+  CHECK_THROWS_WITH(UnixAddress::parse(deep), Catch::Contains("characters, over the 107") &&
+                                                  Catch::Contains("use a shorter output.dir"));
+  CHECK_THROWS_WITH(UnixAddress::parse("unix:"), Catch::Contains("no path"));
+  Inbox inbox;
+  IoThread io(inbox);
+  CHECK_THROWS_WITH(SocketListener(io.context(), "unix:/nonexistent-dir/coupler.sock", inbox, {}),
+                    Catch::Contains("cannot listen on unix:/nonexistent-dir/coupler.sock"));
+  CHECK_THROWS_WITH(connectSocket(io.context(), "unix:/nonexistent-dir/coupler.sock", inbox, {}, 0.3),
+                    Catch::Contains("cannot reach the coupler at unix:/nonexistent-dir/coupler.sock"));
 }

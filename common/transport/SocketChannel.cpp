@@ -1,57 +1,66 @@
-#include "TcpChannel.hpp"
+#include "SocketChannel.hpp"
 
 #include "Address.hpp"
 
 #include <boost/asio/connect.hpp>
+#include <boost/asio/local/stream_protocol.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 
-#include <atomic>
-#include <future>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <future>
+#include <optional>
 #include <thread>
 
 namespace systole::transport {
 
 namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
-
-ChannelId nextChannelId() {
-  static std::atomic<ChannelId> next{1};
-  return next++;
-}
+using generic = asio::generic::stream_protocol;
 
 namespace {
-std::string endpointName(const tcp::socket& socket) {
+std::string endpointName(const tcp::endpoint& ep) {
+  return ep.address().to_string() + ":" + std::to_string(ep.port());
+}
+/// "HOST:PORT" of a TCP peer; a Unix-domain peer is a process on this host.
+std::string peerName(const SocketChannel::Socket& socket) {
   boost::system::error_code ec;
-  auto ep = socket.remote_endpoint(ec);
-  return ec ? std::string("unknown peer") : ep.address().to_string() + ":" + std::to_string(ep.port());
+  const generic::endpoint ep = socket.remote_endpoint(ec);
+  if (ec) return "unknown peer";
+  if (ep.protocol().family() == AF_UNIX) return "a local process";
+  tcp::endpoint ip;
+  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  return endpointName(ip);
 }
 std::chrono::milliseconds millis(double seconds) {
   return std::chrono::milliseconds(static_cast<long long>(std::ceil(seconds * 1000.0)));
 }
 } // namespace
 
-TcpChannel::TcpChannel(ChannelId id, tcp::socket socket, Inbox& inbox, ChannelOptions options)
+SocketChannel::SocketChannel(ChannelId id, Socket socket, std::string peerName, Inbox& inbox,
+                             ChannelOptions options)
     : Channel(id), socket_(std::move(socket)), timer_(socket_.get_executor()), inbox_(inbox),
       options_(options), decoder_(options.maxPayload) {
-  setPeer(endpointName(socket_));
+  setPeer(std::move(peerName));
   boost::system::error_code ignored;
-  socket_.set_option(tcp::no_delay(true), ignored); // small control messages must not wait
-  socket_.non_blocking(true, ignored);               // writeDirect must never block
+  // Small control messages must not wait (TCP only: a Unix socket refuses the option, harmlessly).
+  socket_.set_option(tcp::no_delay(true), ignored);
+  socket_.non_blocking(true, ignored); // writeDirect must never block
   lastReceive_ = lastSend_ = Inbox::Clock::now();
 }
 
-void TcpChannel::start() {
+void SocketChannel::start() {
   asio::post(socket_.get_executor(), [self = shared_from_this()] {
     self->readMore();
     self->armTimer();
   });
 }
 
-void TcpChannel::send(const protocol::Frame& frame) { send(protocol::Frame(frame)); }
+void SocketChannel::send(const protocol::Frame& frame) { send(protocol::Frame(frame)); }
 
-void TcpChannel::send(protocol::Frame&& frame) {
+void SocketChannel::send(protocol::Frame&& frame) {
   if (frame.payload.size() > options_.maxPayload)
     throw protocol::ProtocolError(protocol::toString(frame.type) + " message to " + peer() +
                                   " has " + std::to_string(frame.payload.size()) +
@@ -71,7 +80,7 @@ void TcpChannel::send(protocol::Frame&& frame) {
   });
 }
 
-void TcpChannel::runOrPost(std::function<void()> work) {
+void SocketChannel::runOrPost(std::function<void()> work) {
   EventPump* pump = inbox_.pump();
   bool ran = false;
   if (pump && posted_ == 0)
@@ -89,7 +98,7 @@ void TcpChannel::runOrPost(std::function<void()> work) {
   if (pump) pump->runReady(); // runs it here after all if the other thread let go meanwhile
 }
 
-void TcpChannel::close() {
+void SocketChannel::close() {
   runOrPost([self = shared_from_this()] {
     if (self->done_) return;
     self->closing_ = true;
@@ -97,13 +106,13 @@ void TcpChannel::close() {
   });
 }
 
-void TcpChannel::readMore() {
+void SocketChannel::readMore() {
   socket_.async_read_some(asio::buffer(readBuffer_),
                           [self = shared_from_this()](const boost::system::error_code& ec,
                                                       std::size_t n) { self->onRead(ec, n); });
 }
 
-void TcpChannel::onRead(const boost::system::error_code& ec, std::size_t n) {
+void SocketChannel::onRead(const boost::system::error_code& ec, std::size_t n) {
   if (done_) return;
   if (ec) {
     if (closing_) return shutdown();
@@ -134,12 +143,12 @@ void TcpChannel::onRead(const boost::system::error_code& ec, std::size_t n) {
   readMore();
 }
 
-std::array<asio::const_buffer, 2> TcpChannel::Outgoing::rest() const {
+std::array<asio::const_buffer, 2> SocketChannel::Outgoing::rest() const {
   const std::size_t inHeader = std::min(written, header.size());
   return {asio::buffer(header) + inHeader, asio::buffer(payload) + (written - inHeader)};
 }
 
-bool TcpChannel::writeDirect() {
+bool SocketChannel::writeDirect() {
   Outgoing& out = writeQueue_.front();
   boost::system::error_code ec;
   out.written += socket_.send(out.rest(), 0, ec); // non-blocking (see the constructor)
@@ -148,7 +157,7 @@ bool TcpChannel::writeDirect() {
   return out.written == out.header.size() + out.payload.size();
 }
 
-void TcpChannel::writeNext() {
+void SocketChannel::writeNext() {
   while (!writing_ && !done_ && !writeQueue_.empty()) {
     if (writeDirect()) {
       lastSend_ = Inbox::Clock::now();
@@ -172,7 +181,7 @@ void TcpChannel::writeNext() {
   if (!writing_ && !done_ && closing_) shutdown();
 }
 
-void TcpChannel::armTimer() {
+void SocketChannel::armTimer() {
   if (done_) return;
   timer_.expires_after(millis(std::min(options_.heartbeat, options_.peerTimeout / 4)));
   timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
@@ -192,53 +201,65 @@ void TcpChannel::armTimer() {
   });
 }
 
-void TcpChannel::fail(const std::string& message) {
+void SocketChannel::fail(const std::string& message) {
   if (done_) return;
   done_ = true;
   if (!closing_) inbox_.push(Event{Event::Kind::Failed, id(), {}, message, nullptr});
   shutdown();
 }
 
-void TcpChannel::shutdown() {
+void SocketChannel::shutdown() {
   done_ = true;
   boost::system::error_code ignored;
   timer_.cancel();
-  socket_.shutdown(tcp::socket::shutdown_both, ignored);
+  socket_.shutdown(asio::socket_base::shutdown_both, ignored);
   socket_.close(ignored);
 }
 
 // --- listener --------------------------------------------------------------------------------
 
-TcpListener::TcpListener(asio::io_context& io, const std::string& address, Inbox& inbox,
-                         ChannelOptions options)
+SocketListener::SocketListener(asio::io_context& io, const std::string& address, Inbox& inbox,
+                               ChannelOptions options)
     : io_(io), acceptor_(io), inbox_(inbox), options_(options) {
-  const TcpAddress parsed = TcpAddress::parse(address);
-  host_ = parsed.host;
   boost::system::error_code ec;
-  tcp::resolver resolver(io);
-  auto endpoints = resolver.resolve(parsed.host, std::to_string(parsed.port), ec);
-  if (ec || endpoints.empty())
-    throw PeerError("cannot resolve listen address " + address + ": " + ec.message());
-  const tcp::endpoint endpoint = *endpoints.begin();
+  generic::endpoint endpoint;
+  if (UnixAddress::matches(address)) {
+    unixPath_ = UnixAddress::parse(address).path;
+    std::error_code stale;
+    std::filesystem::remove(unixPath_, stale); // left by a run that died; the address file guards live ones
+    endpoint = asio::local::stream_protocol::endpoint(unixPath_);
+  } else {
+    const TcpAddress parsed = TcpAddress::parse(address);
+    tcp::resolver resolver(io);
+    auto endpoints = resolver.resolve(parsed.host, std::to_string(parsed.port), ec);
+    if (ec || endpoints.empty())
+      throw PeerError("cannot resolve listen address " + address + ": " + ec.message());
+    endpoint = endpoints.begin()->endpoint();
+  }
+  ec.clear();
   acceptor_.open(endpoint.protocol(), ec);
-  if (!ec) acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec && unixPath_.empty()) acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
   if (!ec) acceptor_.bind(endpoint, ec);
   if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
   if (ec)
     throw PeerError("cannot listen on " + address + ": " + ec.message() +
-                    " (is another coupler using the port? use port 0 for any free port)");
+                    (unixPath_.empty() ? " (is another coupler using the port? use port 0 for any free port)"
+                                       : " (is the output directory writable?)"));
   asio::post(io_, [this] { acceptNext(); });
 }
 
-TcpListener::~TcpListener() { stop(); }
+SocketListener::~SocketListener() { stop(); }
 
-std::string TcpListener::address() const {
+std::string SocketListener::address() const {
+  if (!unixPath_.empty()) return UnixAddress{unixPath_}.toString();
   boost::system::error_code ec;
-  auto ep = acceptor_.local_endpoint(ec);
-  return "tcp://" + ep.address().to_string() + ":" + std::to_string(ep.port());
+  const generic::endpoint ep = acceptor_.local_endpoint(ec);
+  tcp::endpoint ip;
+  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  return "tcp://" + ip.address().to_string() + ":" + std::to_string(ip.port());
 }
 
-void TcpListener::stop() {
+void SocketListener::stop() {
   // Closing from the io thread avoids racing a pending accept handler.
   std::promise<void> done;
   auto finished = done.get_future();
@@ -252,15 +273,21 @@ void TcpListener::stop() {
     boost::system::error_code ignored;
     acceptor_.close(ignored);
   }
+  if (!unixPath_.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(unixPath_, ignored);
+    unixPath_.clear();
+  }
 }
 
-void TcpListener::acceptNext() {
+void SocketListener::acceptNext() {
   if (!acceptor_.is_open()) return;
-  acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
+  acceptor_.async_accept([this](const boost::system::error_code& ec, SocketChannel::Socket socket) {
     if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
     if (!ec) {
-      auto channel = std::make_shared<TcpChannel>(nextChannelId(), std::move(socket), inbox_,
-                                                  options_);
+      std::string name = peerName(socket);
+      auto channel = std::make_shared<SocketChannel>(nextChannelId(), std::move(socket),
+                                                     std::move(name), inbox_, options_);
       inbox_.push(Event{Event::Kind::Connected, channel->id(), {}, {}, channel});
       channel->start();
     }
@@ -270,25 +297,38 @@ void TcpListener::acceptNext() {
 
 // --- connector -------------------------------------------------------------------------------
 
-std::shared_ptr<TcpChannel> connectTcp(asio::io_context& io, const std::string& address,
-                                       Inbox& inbox, ChannelOptions options, double timeout) {
+namespace {
+/// One attempt; the connected socket, or nullopt with `error` set.
+std::optional<SocketChannel::Socket> connectOnce(asio::io_context& io, const std::string& address,
+                                                 boost::system::error_code& error) {
+  if (UnixAddress::matches(address)) {
+    asio::local::stream_protocol::socket socket(io);
+    socket.connect(UnixAddress::parse(address).path, error);
+    if (error) return std::nullopt;
+    return SocketChannel::Socket(std::move(socket));
+  }
   const TcpAddress parsed = TcpAddress::parse(address);
+  tcp::resolver resolver(io);
+  auto endpoints = resolver.resolve(parsed.host, std::to_string(parsed.port), error);
+  if (error) return std::nullopt;
+  tcp::socket socket(io);
+  asio::connect(socket, endpoints, error);
+  if (error) return std::nullopt;
+  return SocketChannel::Socket(std::move(socket));
+}
+} // namespace
+
+std::shared_ptr<SocketChannel> connectSocket(asio::io_context& io, const std::string& address,
+                                             Inbox& inbox, ChannelOptions options, double timeout) {
   const auto deadline = Inbox::Clock::now() + millis(timeout);
   std::string lastError = "no attempt made";
   do {
     boost::system::error_code ec;
-    tcp::resolver resolver(io);
-    auto endpoints = resolver.resolve(parsed.host, std::to_string(parsed.port), ec);
-    if (!ec) {
-      tcp::socket socket(io);
-      asio::connect(socket, endpoints, ec);
-      if (!ec) {
-        auto channel = std::make_shared<TcpChannel>(nextChannelId(), std::move(socket), inbox,
-                                                    options);
-        channel->setPeer("coupler at " + address);
-        channel->start();
-        return channel;
-      }
+    if (auto socket = connectOnce(io, address, ec)) {
+      auto channel = std::make_shared<SocketChannel>(nextChannelId(), std::move(*socket),
+                                                     "coupler at " + address, inbox, options);
+      channel->start();
+      return channel;
     }
     lastError = ec.message();
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
