@@ -2,8 +2,8 @@
 // The io_context of a process's TCP channels, and who runs its handlers. Only one thread at a
 // time does (all channel state is touched by handlers only, so channels never race):
 //  - the application thread, while it waits in its Inbox (as the Inbox's EventPump), so a frame
-//    goes socket -> waiting thread with one wake-up; and right after it sends (runReady), so the
-//    sending thread writes the frame itself instead of waking another to do it;
+//    goes socket -> waiting thread with one wake-up; and when it sends (runHere), so the sending
+//    thread writes the frame itself instead of waking another to do it;
 //  - else a background thread, every kTick, runs whatever is ready without blocking (poll): the
 //    heartbeats and the peer-timeout watchdog go on while the solver computes, and the rest of
 //    a large frame leaves without waiting for the sender's next wait.

@@ -1,12 +1,12 @@
 #pragma once
 // A Channel over a stream socket (Boost.Asio): TCP, or a Unix-domain socket for participants on
-// the coupler's host (`listen: unix`; the kernel skips the TCP/IP stack, measured 30 % less per
-// round trip here). All socket work runs as the IoThread's handlers (on
-// whichever thread has its turn, see IoThread). The public methods run their work at once on the
-// calling thread when no other thread is running the handlers, else post it. A frame that fits
-// the socket's buffer is then written by one send call on the sending thread: no completion
-// handler, no poll of the io_context (a coupling iteration of the solver dummies is four such
-// frames). Lifetime: shared_ptr, kept alive by its pending handlers.
+// the coupler's host (`listen: unix`: no TCP/IP stack in the kernel, 30 % less per round trip
+// measured here). All socket work runs as the IoThread's handlers (on whichever thread has its
+// turn, see IoThread). The public methods run their work at once on the calling thread when no
+// other thread is running the handlers, else post it. A frame that fits the socket's buffer is
+// then written by one send call on the sending thread: no completion handler, no poll of the
+// io_context (a coupling iteration of the solver dummies is four such frames). Lifetime:
+// shared_ptr, kept alive by its pending handlers.
 #include "Channel.hpp"
 #include "Inbox.hpp"
 #include "Listener.hpp"
