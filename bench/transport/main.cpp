@@ -131,14 +131,15 @@ int main(int argc, char** argv) {
       rows.push_back({kind, n, t.raw, t.coupler});
     }
   const std::string mpiFile = (fs::temp_directory_path() / "systole-bench-transport-mpi.txt").string();
+  const std::string mpiLog = (fs::temp_directory_path() / "systole-bench-transport-mpi.log").string();
   const std::string mpirun = "mpirun -np 2 --oversubscribe " + self() + " --mpi-worker " + mpiFile +
-                             " --max " + std::to_string(max) + " > /dev/null 2>&1";
+                             " --max " + std::to_string(max) + " > " + mpiLog + " 2>&1";
   if (std::system(mpirun.c_str()) == 0) {
     std::ifstream in(mpiFile);
     Row r{"mpi-port"};
     while (in >> r.vertices >> r.raw >> r.coupler) rows.push_back(r);
   } else {
-    std::fprintf(stderr, "the MPI part failed: %s\n", mpirun.c_str());
+    std::fprintf(stderr, "the MPI part failed (its output: %s): %s\n", mpiLog.c_str(), mpirun.c_str());
   }
   // Parallel participant (2 ranks) over TCP: "rank 0 gathers" against "each rank talks", the
   // same exchange; raw_s = the 1-rank coupler exchange of the same size measured above.

@@ -82,12 +82,12 @@ bool MpiPortChannel::check(int rc, const char* what) {
 void MpiPortChannel::fail(const std::string& message) {
   if (done_) return;
   done_ = true;
-  bool closing;
-  {
-    std::lock_guard lock(mutex_);
-    closing = closing_;
-  }
-  if (!closing) inbox_.push(Event{Event::Kind::Failed, id(), {}, message, nullptr});
+  deliver(Event{Event::Kind::Failed, id(), {}, message, nullptr});
+}
+
+void MpiPortChannel::deliver(Event event) {
+  std::lock_guard lock(mutex_);
+  if (!closing_) inbox_.push(std::move(event));
 }
 
 bool MpiPortChannel::progress() {
@@ -125,7 +125,8 @@ bool MpiPortChannel::progress() {
     fail(error);
     return true;
   }
-  if (closing && drained) {
+  if (closing && !drained) return busy; // delivers nothing more; waits for its sends to leave
+  if (closing) {
     if (!closeSent_) {
       // Fire and forget: the peer may be gone already, and nothing waits for this request.
       MPI_Request request;
@@ -169,7 +170,7 @@ void MpiPortChannel::receive(const MPI_Status& probed) {
       return;
     if (probed.MPI_TAG == kCloseTag) {
       done_ = true;
-      inbox_.push(Event{Event::Kind::Closed, id(), {}, "closed the connection", nullptr});
+      deliver(Event{Event::Kind::Closed, id(), {}, "closed the connection", nullptr});
       return;
     }
     fail("truncated frame: an MPI message of " + std::to_string(count) + " bytes, shorter than a header");
@@ -194,7 +195,7 @@ void MpiPortChannel::receive(const MPI_Status& probed) {
   try {
     protocol::Frame frame = decoder_.take(header.data(), std::move(payload));
     if (frame.type != protocol::MessageType::Heartbeat)
-      inbox_.push(Event{Event::Kind::Frame, id(), std::move(frame), {}, nullptr});
+      deliver(Event{Event::Kind::Frame, id(), std::move(frame), {}, nullptr});
   } catch (const protocol::ProtocolError& e) {
     fail(e.what());
   }

@@ -52,6 +52,9 @@ private:
     MPI_Request request = MPI_REQUEST_NULL;
   };
   void fail(const std::string& message);
+  /// Pushes `event` unless close() was called: the Inbox may be gone by then (the progress
+  /// thread outlives the process's inboxes; a late frame once pushed into a freed one).
+  void deliver(Event event);
   bool check(int rc, const char* what);
   /// mutex_ held: starts MPI_Isend of `payload` (sent from the caller's thread, so a send does
   /// not wait for the progress thread to wake). False after a failed MPI call (error stored).
@@ -63,7 +66,9 @@ private:
   Inbox& inbox_;
   ChannelOptions options_;
   protocol::FrameDecoder decoder_;
-  std::mutex mutex_; ///< guards inFlight_, sequence_, closing_, sendError_ (callers vs progress)
+  /// Guards inFlight_, sequence_, closing_, sendError_ (callers vs progress), and is held while
+  /// delivering, so no event reaches the Inbox once close() returned.
+  std::mutex mutex_;
   std::deque<PendingSend> inFlight_;
   std::uint32_t sequence_ = 0;
   bool closing_ = false;
