@@ -18,7 +18,9 @@
 //                       [--ours-only]         (skip OpenFOAM: our figures alone, for profiling)
 //
 // Time per step: CPU seconds on both sides (pimpleFoam's ExecutionTime is its CPU time; ours is
-// this process's CPU time around each step), first step excluded.
+// this process's CPU time around each step), first step excluded. Below the table: our Krylov
+// iterations per step and where our step's wall time goes (StepReport: assembly, matrix handed
+// to PETSc, preconditioner setup, Krylov iterations, the rest), per mesh.
 // Peak memory: ours is this process's maximum resident set after each of our runs (it includes
 // gmsh and PETSc; OpenFOAM runs in child processes and does not count), the peer's is
 // pimpleFoam's, from wait4(). A high-water mark only rises, so our runs go from the smallest
@@ -59,6 +61,9 @@ struct Result {
   double oursSeconds = 0, peerSeconds = 0, oursMib = 0, peerMib = 0;
   int unknowns = 0, cells = 0;
   int nonlinear = 0, krylov = 0; // summed over the timed steps
+  int firstKrylov = 0;           // the first step's (a fresh preconditioner)
+  // Wall-time split, summed over the timed steps (StepReport).
+  double assembly = 0, matrix = 0, preconditioner = 0, solve = 0, wall = 0;
   bool memoryBound = false;      // the high-water mark did not rise: oursMib is an upper bound
 };
 
@@ -192,10 +197,18 @@ Result runOurs(const PipeMesh& pipeMesh, const Discretization& method, const Pip
     for (int n = 0; n < pipe.steps; ++n) {
       const double start = cpuSeconds();
       const StepReport report = solver.step(pipe.dt);
-      if (n == 0) continue; // first step excluded, as for the peer
+      if (n == 0) {
+        result.firstKrylov = report.linearIterations;
+        continue; // first step excluded, as for the peer
+      }
       total += cpuSeconds() - start;
       result.nonlinear += report.nonlinearIterations;
       result.krylov += report.linearIterations;
+      result.assembly += report.assemblySeconds;
+      result.matrix += report.matrixSeconds;
+      result.preconditioner += report.preconditionerSeconds;
+      result.solve += report.krylovSeconds;
+      result.wall += report.seconds;
     }
     result.oursSeconds = total / (pipe.steps - 1);
   }
@@ -292,9 +305,20 @@ int main(int argc, char** argv) {
                   r.peerMib);
     }
     for (const auto& r : results)
-      std::printf("%s: ours %.2f nonlinear iterations and %.1f Krylov iterations per step\n",
+      std::printf("%s: ours %.2f nonlinear iterations and %.1f Krylov iterations per step (%d in "
+                  "the first)\n",
                   r.name.c_str(), double(r.nonlinear) / (pipe.steps - 1),
-                  double(r.krylov) / (pipe.steps - 1));
+                  double(r.krylov) / (pipe.steps - 1), r.firstKrylov);
+    // Where our step's wall time goes (per step, ms): assembly, matrix to PETSc, preconditioner
+    // setup, Krylov iterations, the rest of the step.
+    for (const auto& r : results) {
+      const double n = pipe.steps - 1, ms = 1000.0 / n;
+      std::printf("%s: per step %.1f ms wall = assembly %.1f + matrix %.1f + preconditioner %.1f "
+                  "+ krylov %.1f + other %.1f\n",
+                  r.name.c_str(), r.wall * ms, r.assembly * ms, r.matrix * ms,
+                  r.preconditioner * ms, r.solve * ms,
+                  (r.wall - r.assembly - r.matrix - r.preconditioner - r.solve) * ms);
+    }
     std::printf("wrote %s\n", csv.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -3,8 +3,10 @@
 // cell's corners and nodal fields, runs the kernel, and scatters the local residual and Jacobian
 // into the global vector and the CSR matrix. The scatter goes through slots computed once from
 // the sparsity pattern (per cell and local row, the offset of every local column within its CSR
-// row), so that assembly does no search.
+// row), so that assembly does no search. P1–P1 can also assemble into a node-blocked matrix
+// (BlockMatrix): per cell, the index of each of its node-pair blocks, computed once.
 #include "common/fem/SparseMatrix.hpp"
+#include "fluid-solver/ns/BlockMatrix.hpp"
 #include "fluid-solver/ns/CellKernel.hpp"
 #include "fluid-solver/ns/NavierStokesSettings.hpp"
 #include "fluid-solver/ns/VelocitySpace.hpp"
@@ -32,11 +34,16 @@ public:
   /// `jacobian` (which has the pattern the assembly was built for).
   virtual void add(const AssemblyInput& input, Eigen::VectorXd& residual,
                    fem::SparseMatrix* jacobian) const = 0;
+  /// The same into the node-blocked matrix given to create() (P1–P1 only).
+  virtual void add(const AssemblyInput& input, Eigen::VectorXd& residual,
+                   BlockMatrix& jacobian) const = 0;
 
-  /// The assembly for `element` on `space` (its degree matches the element), over `cells`.
+  /// The assembly for `element` on `space` (its degree matches the element), over `cells`;
+  /// `blocks` (P1–P1 only, may be null): the blocked matrix the other add() will fill.
   static std::unique_ptr<CellAssembly> create(FlowElement element, const VelocitySpace& space,
                                               const fem::SparsityPattern& pattern,
-                                              std::vector<int> cells);
+                                              std::vector<int> cells,
+                                              const BlockMatrix* blocks = nullptr);
 };
 
 } // namespace systole::fluid::ns

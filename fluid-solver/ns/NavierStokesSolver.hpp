@@ -15,7 +15,9 @@
 // than the cells of a finite-volume code), and with the semi-implicit step its system is linear
 // and, at the small time steps of pulsatile flow, mass-dominated, so GMRES + ILU(0) solves it in
 // ~20 iterations with a factorization kept across steps: the choice for speed (bench/fluid), at
-// second instead of third order.
+// second instead of third order. On one rank its Jacobian is assembled node by node straight into
+// PETSc's blocked matrix (BlockMatrix, in reverse Cuthill–McKee order), and each semi-implicit
+// Krylov solve starts from the extrapolated velocity and pressure.
 //
 // The mesh moves by vertex positions given to step(); edge nodes follow (straight cells). The
 // mesh velocity is the BDF derivative of the node positions with the same coefficients as the
@@ -44,6 +46,7 @@ class LinearSolver;
 
 namespace systole::fluid::ns {
 
+class BlockMatrix;
 class CellAssembly;
 
 /// Everything needed to repeat a time step exactly (implicit coupling checkpoints).
@@ -56,6 +59,7 @@ struct FlowState {
   Eigen::Matrix3Xd velocity;          ///< 3 × velocity nodes (VelocitySpace)
   Eigen::Matrix3Xd previousVelocity;  ///< one step earlier
   Eigen::VectorXd pressure;           ///< per vertex
+  Eigen::VectorXd previousPressure;   ///< one step earlier (the semi-implicit initial guess)
   std::vector<double> outletFlow;     ///< Q per boundary condition (outflow, last step)
   std::vector<double> windkessel;     ///< P_d per boundary condition
 };
@@ -64,6 +68,11 @@ struct StepReport {
   int nonlinearIterations = 0;
   int linearIterations = 0; ///< summed over nonlinear iterations
   double seconds = 0.0;
+  // Wall-time split of `seconds` (one rank; the rest is boundary rows, state and vector work):
+  double assemblySeconds = 0.0;       ///< cell loop and boundary tractions
+  double matrixSeconds = 0.0;         ///< handing the matrix to PETSc
+  double preconditionerSeconds = 0.0; ///< preconditioner setup (factorization, AMG hierarchy)
+  double krylovSeconds = 0.0;         ///< the Krylov iterations
 };
 
 class NavierStokesSolver {
@@ -110,15 +119,18 @@ private:
     Eigen::Matrix3Xd nodes;         // velocity node positions at the new level
     Eigen::Matrix3Xd vertices;
     Eigen::Matrix3Xd advecting;     // semi-implicit: the extrapolated velocity; else empty
+    Eigen::VectorXd pressureGuess;  // semi-implicit: the extrapolated pressure; else empty
     double dt = 0.0;                // 0: steady
     double time = 0.0;
   };
   StepReport solve(const TimeLevel& level);
+  /// The residual and, when `withJacobian`, the Jacobian (into blocks_ or jacobian_).
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
-                fem::SparseMatrix* jacobian) const;
-  int linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reusePreconditioner);
+                bool withJacobian);
+  int linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reusePreconditioner,
+                  const Eigen::VectorXd* guess = nullptr);
   void applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,
-                      Eigen::VectorXd& residual, fem::SparseMatrix* jacobian) const;
+                      Eigen::VectorXd& residual, bool withJacobian);
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
   /// Dirichlet values per unknown (NaN where free) at the new level.
   Eigen::VectorXd dirichletValues(const TimeLevel& level) const;
@@ -136,7 +148,13 @@ private:
   int dim_;
   VelocitySpace space_;
   std::map<std::string, std::vector<int>> facetOpposite_; // per group facet: opposite vertex
-  std::unique_ptr<fem::SparseMatrix> jacobian_;
+  std::unique_ptr<fem::SparseMatrix> jacobian_; // point-wise CSR (null when blocks_ is used)
+  // One rank, P1–P1 with ilu: the Jacobian node by node, assembled in place and factorized by
+  // PETSc without a copy (BlockMatrix.hpp). Declared before linearSolver_, whose matrix holds
+  // its values: the solver goes first and hands them back (PetscLinearSolver.hpp).
+  std::unique_ptr<BlockMatrix> blocks_;
+  std::vector<int> fixedRows_;  // blocks_: the Dirichlet rows of the last assembly
+  std::vector<double> rawRows_; // and their values before they became identity rows
   std::unique_ptr<CellAssembly> cells_; // this rank's cells, with the element's kernel
   std::optional<fem::SparseMatrix> rawMatrix_; // Jacobian before the boundary rows (linear steps)
   int setupIterations_ = 0, lastIterations_ = 0; // Krylov counts: after the last ILU setup, last

@@ -2,10 +2,12 @@
 
 #include "common/Error.hpp"
 #include "common/fem/PetscSession.hpp"
+#include "fluid-solver/ns/BlockMatrix.hpp"
 
 #include <petscksp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <numeric>
 #include <string>
@@ -17,6 +19,10 @@ namespace {
 void check(PetscErrorCode code, const char* what) {
   if (code != 0) throw DataError(std::string("PETSc failed in ") + what + " (error " +
                                  std::to_string(static_cast<int>(code)) + ")");
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int nextPrefixNumber() {
@@ -38,69 +44,70 @@ struct PetscLinearSolver::Impl {
   KSP ksp = nullptr;
   IS velocity = nullptr, pressure = nullptr;
   int size = -1;
-  // Node-blocked storage (blockNodes > 0, ilu): unknown f·blockNodes + a is PETSc's a·fields + f.
+  Timing timing;
+  // A BlockMatrix whose values live in PETSc's matrix (BlockMatrix::useStorage): unknown
+  // f·nodes + a is PETSc's position(a)·fields + f.
+  BlockMatrix* userBlocks = nullptr;
+  const double* userValues = nullptr;
   int blockNodes = 0, fields = 0;
-  std::vector<int> blockSlot; // CSR entry → its place in PETSc's BAIJ values (blocks column-major)
+  std::vector<int> blockIndex; // unknown → PETSc's index
 
-  bool blocked() const { return blockNodes > 0; }
-  int petscIndex(int unknown) const {
-    return blocked() ? (unknown % blockNodes) * fields + unknown / blockNodes : unknown;
-  }
-
-  void createBlocked(const fem::SparseMatrix& csr) {
-    const auto& pattern = csr.pattern();
-    fields = size / blockNodes;
-    std::vector<PetscInt> blockRowStart(1, 0), blockColumns;
-    // Every field couples the same nodes: the first field's rows give the block pattern.
-    for (int a = 0; a < blockNodes; ++a) {
-      std::vector<PetscInt> nodes;
-      for (int k = pattern.rowStart[a]; k < pattern.rowStart[a + 1]; ++k)
-        nodes.push_back(pattern.columns[k] % blockNodes);
-      std::sort(nodes.begin(), nodes.end());
-      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-      blockColumns.insert(blockColumns.end(), nodes.begin(), nodes.end());
-      blockRowStart.push_back(static_cast<PetscInt>(blockColumns.size()));
-    }
-    const int area = fields * fields;
-    blockSlot.resize(pattern.columns.size());
-    for (int row = 0; row < size; ++row) {
-      const int field = row / blockNodes, a = row % blockNodes;
-      const auto begin = blockColumns.begin() + blockRowStart[a];
-      const auto end = blockColumns.begin() + blockRowStart[a + 1];
-      for (int k = pattern.rowStart[row]; k < pattern.rowStart[row + 1]; ++k) {
-        const int column = pattern.columns[k];
-        const auto found = std::lower_bound(begin, end, column % blockNodes);
-        if (found == end || *found != column % blockNodes)
-          throw DataError("fluid linear solver: the block pattern misses an entry (internal error)");
-        const int block = static_cast<int>(found - blockColumns.begin());
-        blockSlot[k] = block * area + (column / blockNodes) * fields + field;
-      }
-    }
-    check(MatCreate(PETSC_COMM_SELF, &matrix), "MatCreate");
-    check(MatSetSizes(matrix, size, size, size, size), "MatSetSizes");
-    check(MatSetType(matrix, MATSEQBAIJ), "MatSetType");
-    check(MatSeqBAIJSetPreallocationCSR(matrix, fields, blockRowStart.data(), blockColumns.data(),
-                                        nullptr),
-          "MatSeqBAIJSetPreallocationCSR");
-  }
+  int petscIndex(int unknown) const { return userBlocks ? blockIndex[unknown] : unknown; }
 
   void create(const fem::SparseMatrix& csr) {
     size = csr.rows();
     const auto& pattern = csr.pattern();
-    if (settings.kind != LinearSolverKind::Ilu || size % std::max(blockNodes, 1) != 0)
-      blockNodes = 0;
-    if (blocked()) {
-      createBlocked(csr);
-      update(csr);
-    } else {
-      std::vector<PetscInt> rows(pattern.rowStart.begin(), pattern.rowStart.end());
-      std::vector<PetscInt> columns(pattern.columns.begin(), pattern.columns.end());
-      check(MatCreate(PETSC_COMM_SELF, &matrix), "MatCreate");
-      check(MatSetSizes(matrix, size, size, size, size), "MatSetSizes");
-      check(MatSetType(matrix, MATSEQAIJ), "MatSetType");
-      check(MatSeqAIJSetPreallocationCSR(matrix, rows.data(), columns.data(), csr.values().data()),
-            "MatSeqAIJSetPreallocationCSR");
-    }
+    std::vector<PetscInt> rows(pattern.rowStart.begin(), pattern.rowStart.end());
+    std::vector<PetscInt> columns(pattern.columns.begin(), pattern.columns.end());
+    check(MatCreate(PETSC_COMM_SELF, &matrix), "MatCreate");
+    check(MatSetSizes(matrix, size, size, size, size), "MatSetSizes");
+    check(MatSetType(matrix, MATSEQAIJ), "MatSetType");
+    check(MatSeqAIJSetPreallocationCSR(matrix, rows.data(), columns.data(), csr.values().data()),
+          "MatSeqAIJSetPreallocationCSR");
+    createKsp();
+  }
+
+  // The node-blocked matrix: from now on its values live in PETSc's, so the assembly writes
+  // PETSc's array directly (no copy per solve). (PETSc 3.18's MatCreateSeqBAIJWithArrays
+  // takes no block size above 1, hence the other way round.)
+  void create(BlockMatrix& blocks) {
+    size = blocks.rows();
+    blockNodes = blocks.nodes();
+    fields = blocks.fields();
+    const std::vector<PetscInt> rowStart(blocks.rowStart().begin(), blocks.rowStart().end());
+    const std::vector<PetscInt> columns(blocks.columns().begin(), blocks.columns().end());
+    check(MatCreate(PETSC_COMM_SELF, &matrix), "MatCreate");
+    check(MatSetSizes(matrix, size, size, size, size), "MatSetSizes");
+    check(MatSetType(matrix, MATSEQBAIJ), "MatSetType");
+    check(MatSeqBAIJSetPreallocationCSR(matrix, fields, rowStart.data(), columns.data(),
+                                        blocks.values()),
+          "MatSeqBAIJSetPreallocationCSR");
+    PetscScalar* values;
+    check(MatSeqBAIJGetArray(matrix, &values), "MatSeqBAIJGetArray");
+    MatInfo info;
+    check(MatGetInfo(matrix, MAT_LOCAL, &info), "MatGetInfo");
+    if (static_cast<std::size_t>(info.nz_used) != blocks.valueCount())
+      throw DataError("fluid linear solver: PETSc's blocked matrix has another size (internal error)");
+    blocks.useStorage(values);
+    check(MatSeqBAIJRestoreArray(matrix, &values), "MatSeqBAIJRestoreArray");
+    userBlocks = &blocks;
+    userValues = blocks.values();
+    blockIndex.resize(size);
+    for (int f = 0; f < fields; ++f)
+      for (int a = 0; a < blockNodes; ++a)
+        blockIndex[f * blockNodes + a] = blocks.position(a) * fields + f;
+    createKsp();
+  }
+
+  void update(const BlockMatrix& blocks) {
+    if (blocks.values() != userValues || blocks.rows() != size)
+      throw DataError("fluid linear solver: a different blocked matrix (internal error)");
+    // Assembling marks the values as changed (or a new factorization would be skipped).
+    check(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  }
+
+  void createKsp() {
     check(MatCreateVecs(matrix, &x, &b), "MatCreateVecs");
     check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
     check(KSPSetOptionsPrefix(ksp, prefix.c_str()), "KSPSetOptionsPrefix");
@@ -111,9 +118,10 @@ struct PetscLinearSolver::Impl {
                 "pc_factor_mat_solver_type mumps ";
     } else if (settings.kind == LinearSolverKind::Ilu) {
       // Reverse Cuthill–McKee before the factorization: measured 17 instead of 23 iterations
-      // per step on the bench pipe (bench/fluid).
+      // per step on the bench pipe (bench/fluid). A BlockMatrix is in that order already
+      // (BlockMatrix.hpp): PETSc's own RCM of it gave 31 instead of 24 iterations at 15 000 tets.
       options = p + "ksp_type gmres " + p + "ksp_gmres_restart 100 " + p + "pc_type ilu " + p +
-                "pc_factor_mat_ordering_type rcm ";
+                "pc_factor_mat_ordering_type " + (userBlocks ? "natural " : "rcm ");
     } else {
       std::vector<PetscInt> u(velocityUnknowns), q(size - velocityUnknowns);
       std::iota(u.begin(), u.end(), 0);
@@ -150,19 +158,6 @@ struct PetscLinearSolver::Impl {
   // The matrix was preallocated from this very CSR pattern (sorted columns, every entry stored),
   // so PETSc's value array has the same layout: copy it instead of inserting row by row.
   void update(const fem::SparseMatrix& csr) {
-    if (blocked()) {
-      if (csr.values().size() != blockSlot.size())
-        throw DataError("fluid linear solver: the matrix pattern changed (internal error)");
-      const double* values = csr.values().data();
-      PetscScalar* blocks;
-      check(MatSeqBAIJGetArray(matrix, &blocks), "MatSeqBAIJGetArray");
-      for (std::size_t k = 0; k < blockSlot.size(); ++k) blocks[blockSlot[k]] = values[k];
-      check(MatSeqBAIJRestoreArray(matrix, &blocks), "MatSeqBAIJRestoreArray");
-      // Assembling marks the values as changed (or a new factorization would be skipped).
-      check(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-      check(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-      return;
-    }
     MatInfo info;
     check(MatGetInfo(matrix, MAT_LOCAL, &info), "MatGetInfo");
     if (static_cast<std::size_t>(info.nz_used) != csr.values().size())
@@ -174,6 +169,7 @@ struct PetscLinearSolver::Impl {
   }
 
   ~Impl() {
+    if (userBlocks) userBlocks->detach(); // before PETSc frees the values
     if (ksp) KSPDestroy(&ksp);
     if (matrix) MatDestroy(&matrix);
     if (x) VecDestroy(&x);
@@ -183,10 +179,8 @@ struct PetscLinearSolver::Impl {
   }
 };
 
-PetscLinearSolver::PetscLinearSolver(const LinearSolverSettings& settings, int velocityUnknowns,
-                                     int blockNodes)
+PetscLinearSolver::PetscLinearSolver(const LinearSolverSettings& settings, int velocityUnknowns)
     : impl_(std::make_unique<Impl>()) {
-  impl_->blockNodes = blockNodes;
   ensurePetscInitialized();
   impl_->settings = settings;
   impl_->velocityUnknowns = velocityUnknowns;
@@ -196,21 +190,57 @@ PetscLinearSolver::PetscLinearSolver(const LinearSolverSettings& settings, int v
 PetscLinearSolver::~PetscLinearSolver() = default;
 
 int PetscLinearSolver::solve(const fem::SparseMatrix& csr, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
-                             bool reusePreconditioner) {
+                             bool reusePreconditioner, const Eigen::VectorXd* guess) {
   auto& m = *impl_;
   const bool reuse = reusePreconditioner && m.size >= 0 &&
                      m.settings.kind != LinearSolverKind::Direct;
+  const auto start = std::chrono::steady_clock::now();
   if (m.size < 0) m.create(csr);
   else m.update(csr);
+  m.timing.matrix = secondsSince(start);
+  return solveAssembled(rhs, x, reuse, guess);
+}
+
+int PetscLinearSolver::solve(BlockMatrix& blocks, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+                             bool reusePreconditioner, const Eigen::VectorXd* guess) {
+  auto& m = *impl_;
+  // The field split's index sets number the unknowns field by field, not node by node.
+  if (m.settings.kind != LinearSolverKind::Ilu)
+    throw Error("fluid linear solver: a blocked matrix needs linear-solver ilu (internal error)");
+  const bool reuse = reusePreconditioner && m.size >= 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (m.size < 0) m.create(blocks);
+  else m.update(blocks);
+  m.timing.matrix = secondsSince(start);
+  return solveAssembled(rhs, x, reuse, guess);
+}
+
+int PetscLinearSolver::solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
+                                      const Eigen::VectorXd* guess) {
+  auto& m = *impl_;
+  auto start = std::chrono::steady_clock::now();
   check(KSPSetReusePreconditioner(m.ksp, reuse ? PETSC_TRUE : PETSC_FALSE),
         "KSPSetReusePreconditioner");
   check(KSPSetOperators(m.ksp, m.matrix, m.matrix), "KSPSetOperators");
+  check(KSPSetUp(m.ksp), "KSPSetUp");
+  m.timing.preconditioner = secondsSince(start);
   PetscScalar* values;
   check(VecGetArray(m.b, &values), "VecGetArray");
   for (int i = 0; i < m.size; ++i) values[m.petscIndex(i)] = rhs[i];
   check(VecRestoreArray(m.b, &values), "VecRestoreArray");
-  check(VecSet(m.x, 0.0), "VecSet");
+  const bool nonzero = guess && guess->size() == m.size && m.settings.kind != LinearSolverKind::Direct;
+  if (nonzero) {
+    check(VecGetArray(m.x, &values), "VecGetArray");
+    for (int i = 0; i < m.size; ++i) values[m.petscIndex(i)] = (*guess)[i];
+    check(VecRestoreArray(m.x, &values), "VecRestoreArray");
+  } else {
+    check(VecSet(m.x, 0.0), "VecSet");
+  }
+  check(KSPSetInitialGuessNonzero(m.ksp, nonzero ? PETSC_TRUE : PETSC_FALSE),
+        "KSPSetInitialGuessNonzero");
+  start = std::chrono::steady_clock::now();
   check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  m.timing.krylov = secondsSince(start);
   KSPConvergedReason reason;
   check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
   if (reason < 0)
@@ -225,5 +255,7 @@ int PetscLinearSolver::solve(const fem::SparseMatrix& csr, const Eigen::VectorXd
   check(VecRestoreArrayRead(m.x, &solution), "VecRestoreArrayRead");
   return std::max<int>(1, static_cast<int>(iterations));
 }
+
+const PetscLinearSolver::Timing& PetscLinearSolver::lastTiming() const { return impl_->timing; }
 
 } // namespace systole::fluid::ns

@@ -10,7 +10,7 @@
 //   ilu:         GMRES preconditioned by ILU(0) of the whole matrix (reverse Cuthill–McKee
 //                order): no setup beyond one factorization, fast for the stabilized P1 system at
 //                small time steps, where the mass matrix dominates; needs a nonzero pressure
-//                diagonal (PSPG), so it is not for Taylor–Hood. Given `blockNodes`, the matrix goes
+//                diagonal (PSPG), so it is not for Taylor–Hood. Given a BlockMatrix, the matrix goes
 //                to PETSc node by node (BAIJ): the same iterations, half the PETSc time of the
 //                point-wise matrix on the bench pipe (bench/fluid).
 // Extra PETSc options (e.g. "-ksp_monitor") can be appended; they apply to this solver only.
@@ -22,6 +22,8 @@
 #include <string>
 
 namespace systole::fluid::ns {
+
+class BlockMatrix;
 
 enum class LinearSolverKind { Direct, FieldSplit, Ilu };
 
@@ -38,11 +40,7 @@ void ensurePetscInitialized();
 class PetscLinearSolver {
 public:
   /// `velocityUnknowns`: the first unknowns are velocities, the rest pressures (for fieldsplit).
-  /// `blockNodes` > 0: the unknowns are fields of `blockNodes` values each, field by field, all
-  /// fields on the same nodes (P1–P1); the ilu kind then hands PETSc the matrix node by node
-  /// (BAIJ, one dense block of fields × fields per coupled node pair), whose factorization and
-  /// products work block by block (bench/fluid).
-  PetscLinearSolver(const LinearSolverSettings& settings, int velocityUnknowns, int blockNodes = 0);
+  PetscLinearSolver(const LinearSolverSettings& settings, int velocityUnknowns);
   ~PetscLinearSolver();
   PetscLinearSolver(const PetscLinearSolver&) = delete;
   PetscLinearSolver& operator=(const PetscLinearSolver&) = delete;
@@ -51,10 +49,28 @@ public:
   /// solve fails or does not converge, with PETSc's reason. `reusePreconditioner` (iterative kinds
   /// only; ignored for direct, where it would change the answer) keeps the preconditioner built
   /// for the previous matrix: the Krylov solve still uses the new matrix, to the same tolerance.
+  /// `guess` (iterative kinds; ignored by direct): the Krylov solve starts there instead of at
+  /// zero; convergence stays relative to the preconditioned right-hand side, so a good guess
+  /// saves iterations without loosening the answer.
   int solve(const fem::SparseMatrix& matrix, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
-            bool reusePreconditioner = false);
+            bool reusePreconditioner = false, const Eigen::VectorXd* guess = nullptr);
+  /// The same for a node-blocked matrix (P1–P1; the ilu kind), handed to PETSc node by node
+  /// (BAIJ, one dense block of fields × fields per coupled node pair: factorization and products
+  /// work block by block) and kept there: the first call moves its values into PETSc's matrix
+  /// (BlockMatrix::useStorage), so later assemblies write PETSc's array directly. `matrix` must
+  /// outlive this solver, keep its pattern, and be the one given to every call.
+  int solve(BlockMatrix& matrix, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
+            bool reusePreconditioner = false, const Eigen::VectorXd* guess = nullptr);
+
+  /// Wall time of the last solve [s]: matrix copy, preconditioner setup, Krylov iterations.
+  struct Timing {
+    double matrix = 0, preconditioner = 0, krylov = 0;
+  };
+  const Timing& lastTiming() const;
 
 private:
+  int solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
+                     const Eigen::VectorXd* guess);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

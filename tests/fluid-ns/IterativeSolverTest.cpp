@@ -13,25 +13,9 @@
 #include <cstdio>
 
 using namespace systole::fluid::ns;
-using Kind = BoundaryCondition::Kind;
 
 namespace {
-
-NavierStokesSettings pipeSettings(LinearSolverKind kind) {
-  NavierStokesSettings settings;
-  settings.scheme = TimeScheme::Bdf2;
-  settings.density = 1000.0;
-  settings.viscosity = 4.0;     // a 1 m pipe at Reynolds ≈ 125 (scaled blood flow)
-  settings.linear.kind = kind;
-  settings.linear.relativeTolerance = 1e-8;
-  BoundaryCondition in = test::inlet("inlet", 1.0, BoundaryCondition::Profile::Parabolic);
-  in.time.kind = TimeFunction::Kind::Ramp;
-  in.time.duration = 0.1;
-  settings.boundaries = {in, test::condition("wall", Kind::Wall),
-                         test::condition("outlet", Kind::TractionFree)};
-  return settings;
-}
-
+NavierStokesSettings pipeSettings(LinearSolverKind kind) { return test::pipeFlow(kind, 1e-8); }
 } // namespace
 
 TEST_CASE("Field-split solver: bounded iterations under refinement, same answer as MUMPS") {
