@@ -1,8 +1,8 @@
 #pragma once
-// One connection to one peer, whatever carries it (a TCP or Unix-domain socket, an MPI port). Received
-// frames and the end of the connection arrive as Events in an Inbox, so a process waits on all its
-// peers at once; sends are asynchronous and thread-safe. Heartbeats are handled here and never
-// reach the Inbox.
+// One connection to one peer, whatever carries it (a TCP or Unix-domain socket, an MPI port).
+// Received frames and the end of the connection arrive as Events in an Inbox, so a process waits
+// on all its peers at once; sends are asynchronous and thread-safe. Heartbeats are handled here
+// and never reach the Inbox.
 #include "../protocol/Frame.hpp"
 
 #include <atomic>

@@ -54,10 +54,11 @@ struct CouplerSettings {
   /// Where the launcher starts the coupler (`host:`); empty: on the launcher's own host.
   std::string host;
   /// How the launcher starts a process on another host (`remote-command:`), split into words
-  /// (no shell): `{host}` is replaced in any word; the word `{command}` becomes
-  /// `env SYSTOLE_...=... SOLVER ARGS...`, so the run's address and token file (the token itself
-  /// stays off command lines) reach the process even through ssh, which does not forward the
-  /// environment. A participant may override it.
+  /// (no shell): `{host}` is replaced in any word; the word `{command}` becomes the words
+  /// `env SYSTOLE_...=... SOLVER ARGS...`, and the word `{shell-command}` the same as one
+  /// shell-quoted word (ssh joins its arguments for the remote shell). So the run's address and
+  /// token file (the token itself stays off command lines) reach the process even through ssh,
+  /// which does not forward the environment. A participant may override it.
   std::string remoteCommand = "ssh {host} {shell-command}";
 };
 
