@@ -118,12 +118,14 @@ double rawPingPong(const typename Protocol::endpoint& where, std::size_t bytes, 
 Timing timeSocket(const std::string& kind, std::size_t vertices, int repeat) {
   Timing t;
   const std::size_t bytes = 3 * vertices * sizeof(double);
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("systole-bench-" + std::to_string(::getpid()) + ".sock")).string();
-  std::filesystem::remove(path);
+  const std::string path = kind == "unix" ? (std::filesystem::temp_directory_path() /
+                                              ("systole-bench-" + std::to_string(::getpid()) + ".sock"))
+                                                 .string()
+                                           : std::string();
   if (kind == "unix") {
-    t.raw = rawPingPong<asio::local::stream_protocol>(path, bytes, repeat);
     std::filesystem::remove(path);
+    t.raw = rawPingPong<asio::local::stream_protocol>(path, bytes, repeat);
+    std::filesystem::remove(path); // the channel's listener below binds the same path
   } else {
     t.raw = rawPingPong<tcp>(tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0), bytes, repeat);
   }

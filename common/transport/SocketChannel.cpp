@@ -21,18 +21,18 @@ using tcp = asio::ip::tcp;
 using generic = asio::generic::stream_protocol;
 
 namespace {
-std::string endpointName(const tcp::endpoint& ep) {
-  return ep.address().to_string() + ":" + std::to_string(ep.port());
+/// "HOST:PORT" of an IP endpoint held as a generic one.
+std::string hostAndPort(const generic::endpoint& ep) {
+  tcp::endpoint ip;
+  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  return ip.address().to_string() + ":" + std::to_string(ip.port());
 }
 /// "HOST:PORT" of a TCP peer; a Unix-domain peer is a process on this host.
 std::string peerName(const SocketChannel::Socket& socket) {
   boost::system::error_code ec;
   const generic::endpoint ep = socket.remote_endpoint(ec);
   if (ec) return "unknown peer";
-  if (ep.protocol().family() == AF_UNIX) return "a local process";
-  tcp::endpoint ip;
-  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
-  return endpointName(ip);
+  return ep.protocol().family() == AF_UNIX ? "a local process" : hostAndPort(ep);
 }
 std::chrono::milliseconds millis(double seconds) {
   return std::chrono::milliseconds(static_cast<long long>(std::ceil(seconds * 1000.0)));
@@ -253,10 +253,7 @@ SocketListener::~SocketListener() { stop(); }
 std::string SocketListener::address() const {
   if (!unixPath_.empty()) return UnixAddress{unixPath_}.toString();
   boost::system::error_code ec;
-  const generic::endpoint ep = acceptor_.local_endpoint(ec);
-  tcp::endpoint ip;
-  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
-  return "tcp://" + ip.address().to_string() + ":" + std::to_string(ip.port());
+  return "tcp://" + hostAndPort(acceptor_.local_endpoint(ec));
 }
 
 void SocketListener::stop() {

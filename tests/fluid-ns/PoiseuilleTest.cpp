@@ -5,11 +5,11 @@
 // approximate the circular wall to O(h²), which bounds the L² velocity error at second order
 // (the P2 interpolation order 3 is not reachable without curved cells). The measured order is
 // asserted on two coarse meshes in CI (≥ 1.7) and on three in the long suite (≥ 1.9).
+#include "FlowErrors.hpp"
 #include "FlowSetups.hpp"
 #include "TestMeshes.hpp"
 
 #include "fluid-solver/ns/NavierStokesSolver.hpp"
-#include "fluid-solver/ns/SimplexQuadrature.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -35,28 +35,9 @@ NavierStokesSettings channelSettings(FlowModel model, double peak) {
 
 // L² norm of (u_h − u_exact) over the mesh, with u_exact = peak (1 − r²/R²) e_z.
 double pipeError(const NavierStokesSolver& solver, double radius, double peak) {
-  const auto& mesh = solver.mesh();
-  const auto rule = simplexQuadrature(3, 6);
-  double sum = 0.0;
-  for (int c = 0; c < mesh.cellCount(); ++c) {
-    const auto& cell = mesh.cells[c];
-    Eigen::Matrix3d edges;
-    for (int k = 0; k < 3; ++k) edges.col(k) = mesh.points.col(cell[k + 1]) - mesh.points.col(cell[0]);
-    const double det = edges.determinant();
-    for (const auto& q : rule) {
-      Eigen::VectorXd lambda(4);
-      lambda << 1 - q.barycentric.sum(), q.barycentric[0], q.barycentric[1], q.barycentric[2];
-      Eigen::VectorXd values;
-      solver.space().shapeValues(lambda, values);
-      Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      for (int a = 0; a < solver.space().cellNodeCount(); ++a) u += values[a] * solver.state().velocity.col(solver.space().cellNodes()[c][a]);
-      const Eigen::Vector3d x = mesh.points.col(cell[0]) + edges * q.barycentric;
-      const double r2 = x.x() * x.x() + x.y() * x.y();
-      const Eigen::Vector3d exact(0, 0, peak * (1 - r2 / (radius * radius)));
-      sum += q.weight * det * (u - exact).squaredNorm();
-    }
-  }
-  return std::sqrt(sum);
+  return test::velocityL2Error(solver, 6, [&](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(0, 0, peak * (1 - (x.x() * x.x() + x.y() * x.y()) / (radius * radius)));
+  });
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 // linear but not reproduced exactly either: PSPG's strong residual lacks −μΔu on P1 cells, a
 // consistency error τ μΔu in the continuity equation; the pressure drop converges at first order
 // (measured 1.25 and 1.15 on these meshes).
+#include "FlowErrors.hpp"
 #include "FlowSetups.hpp"
 #include "TestMeshes.hpp"
 
@@ -14,7 +15,6 @@
 #include "common/yaml/Settings.hpp"
 #include "fluid-solver/ns/FluidSceneSettings.hpp"
 #include "fluid-solver/ns/NavierStokesSolver.hpp"
-#include "fluid-solver/ns/SimplexQuadrature.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -37,25 +37,9 @@ NavierStokesSettings p1Settings() {
 
 // L² norm of u_h − u_exact over a 2D mesh, u_exact = 4 Um y (H − y)/H² e_x.
 double channelError(const NavierStokesSolver& solver, double height, double peak) {
-  const auto& mesh = solver.mesh();
-  const auto rule = simplexQuadrature(2, 4);
-  double sum = 0.0;
-  for (int c = 0; c < mesh.cellCount(); ++c) {
-    const auto& cell = mesh.cells[c];
-    Eigen::Matrix3d edges = Eigen::Matrix3d::Identity();
-    for (int k = 0; k < 2; ++k) edges.col(k) = mesh.points.col(cell[k + 1]) - mesh.points.col(cell[0]);
-    const double det = edges.determinant();
-    for (const auto& q : rule) {
-      const double l1 = q.barycentric[0], l2 = q.barycentric[1], l0 = 1 - l1 - l2;
-      const Eigen::Vector3d u = l0 * solver.state().velocity.col(cell[0]) +
-                                l1 * solver.state().velocity.col(cell[1]) +
-                                l2 * solver.state().velocity.col(cell[2]);
-      const double y = (mesh.points.col(cell[0]) + edges * q.barycentric).y();
-      const Eigen::Vector3d exact(4 * peak * y * (height - y) / (height * height), 0, 0);
-      sum += q.weight * det * (u - exact).squaredNorm();
-    }
-  }
-  return std::sqrt(sum);
+  return test::velocityL2Error(solver, 4, [&](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(4 * peak * x.y() * (height - x.y()) / (height * height), 0, 0);
+  });
 }
 
 } // namespace
