@@ -34,7 +34,8 @@ TEST_CASE("ranks: N wraps the solver in mpirun; only the run gets the coupler's 
   CHECK(check.args == std::vector<std::string>{"-np", "2", "--oversubscribe", "/opt/bin/fluid",
                                                "--scene", "/s.yaml"});
   scene.coupler.listen = "tcp://127.0.0.1:0"; // over TCP neither needs the server
-  CHECK(std::count(wrapped(false).args.begin(), wrapped(false).args.end(), "--ompi-server") == 0);
+  const ParticipantCommand overTcp = wrapped(false); // one command: begin() and end() of the same args
+  CHECK(std::count(overTcp.args.begin(), overTcp.args.end(), "--ompi-server") == 0);
   fluid.ranks = 1; // one rank: unchanged
   CHECK(wrapped(false).executable == "/opt/bin/fluid");
 }
