@@ -6,10 +6,11 @@
 namespace systole::launcher {
 
 struct CommandLine {
-  enum class Command { Help, Check, Run, Invalid };
+  enum class Command { Help, Check, Run, Quantities, Invalid };
   Command command = Command::Invalid;
   std::string scene;
   bool quiet = false;
+  std::string output; ///< quantities: --output DIR; empty: the scene's output directory
   std::string error; ///< Invalid only: what is wrong, one line
 };
 

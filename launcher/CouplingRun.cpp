@@ -1,6 +1,7 @@
 #include "CouplingRun.hpp"
 
 #include "ErrorLine.hpp"
+#include "QuantitiesReport.hpp"
 #include "RunToken.hpp"
 #include "SignalPipe.hpp"
 #include "common/Error.hpp"
@@ -88,9 +89,8 @@ std::size_t CouplingRun::start(Supervisor& supervisor, const ParticipantCommand&
   if (!command.remote) return supervisor.start(command.name, command.executable, command.args, environment);
   // Another host has another working directory and none of our environment: the run directory
   // goes along, absolute (the filesystem is assumed shared, as for mpirun across hosts).
-  const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
   std::error_code ec;
-  const auto dir = std::filesystem::absolute(overridden && *overridden ? overridden : scene_.output.dir, ec);
+  const auto dir = std::filesystem::absolute(config::outputDirectory(scene_.output), ec);
   environment.push_back({"SYSTOLE_OUTPUT_DIR", dir.lexically_normal().string()});
   // The token goes as a file: the remote command line, `env K=V` included, shows in `ps`.
   if (!tokenFile_) tokenFile_.emplace((dir / ".systole" / "token").lexically_normal().string(), token_);
@@ -147,12 +147,12 @@ int CouplingRun::conclude(Supervisor& supervisor) {
                         : allOk     ? "finished"
                                     : "FAILED";
   std::error_code ec;
-  // $SYSTOLE_OUTPUT_DIR overrides the scene for every process of the run, as in the coupler.
-  const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
-  const std::string dir = overridden && *overridden ? overridden : scene_.output.dir;
+  const std::string dir = config::outputDirectory(scene_.output);
   auto output = std::filesystem::absolute(dir, ec).lexically_normal().string();
   double wall = std::chrono::duration<double>(Clock::now() - start_).count();
   *options_.out << summary_.format(scene_.name, scene_.time.windows, wall, output, verdict) << std::flush;
+  // Every process has exited: their files are complete. A run that never started wrote none.
+  if (!scene_.output.quantities.empty() && address_) reportQuantities(scene_, dir, *options_.out, *options_.err);
   if (stopSignal_) return 128 + *stopSignal_;
   return allOk && !failure_ ? exitOk : exitFailure;
 }

@@ -1,6 +1,7 @@
 #include "Launcher.hpp"
 
 #include "CouplingRun.hpp"
+#include "QuantitiesReport.hpp"
 #include "SolverCheck.hpp"
 #include "common/Error.hpp"
 #include "coupler/config/SceneLoader.hpp"
@@ -43,9 +44,8 @@ std::optional<std::vector<ParticipantCommand>> participantCommands(const config:
     if (!participant) continue; // SceneLoader guarantees the order names exist
     try {
       commands.push_back(makeParticipantCommand(*participant, absolutePath(scene.file), resolver));
-      const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
-      const std::string dir = overridden && *overridden ? overridden : scene.output.dir;
-      wrapForRanks(commands.back(), *participant, scene, absolutePath(dir), resolver, forCheck);
+      wrapForRanks(commands.back(), *participant, scene, absolutePath(config::outputDirectory(scene.output)),
+                   resolver, forCheck);
       if (!participant->host.empty()) {
         const std::string& remote = participant->remoteCommand.empty() ? scene.coupler.remoteCommand
                                                                         : participant->remoteCommand;
@@ -111,6 +111,20 @@ int Launcher::run(const config::Scene& scene) {
   if (!commands) return exitConfigError; // a solver vanished since the check
   CouplingRun run(scene, std::move(coupler), std::move(*commands), options_);
   return run.execute();
+}
+
+int Launcher::quantities(const std::string& scenePath, const std::string& outputDir) {
+  auto scene = load(scenePath);
+  if (!scene) return exitConfigError;
+  if (scene->output.quantities.empty()) {
+    *options_.err << scene->file << ": output.quantities: the scene defines no quantities; add e.g. "
+                  << "{name: tip, file: watch-tip.csv, column: Displacement_y, reduce: max}\n" << std::flush;
+    return exitConfigError;
+  }
+  const std::string dir = outputDir.empty() ? config::outputDirectory(scene->output) : outputDir;
+  if (!std::filesystem::is_directory(dir))
+    *options_.err << "systole: no output directory " << dir << " (run the scene first, or pass --output DIR)\n";
+  return reportQuantities(*scene, dir, *options_.out, *options_.err) ? exitOk : exitQuantityFailed;
 }
 
 } // namespace systole::launcher

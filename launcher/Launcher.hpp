@@ -13,7 +13,8 @@
 namespace systole::launcher {
 
 /// Process exit codes of the launcher (a stop by signal S gives 128 + S: 130, 143).
-enum ExitCode : int { exitOk = 0, exitFailure = 1, exitConfigError = 2 };
+/// exitQuantityFailed: `systole quantities` only.
+enum ExitCode : int { exitOk = 0, exitFailure = 1, exitConfigError = 2, exitQuantityFailed = 3 };
 
 struct LauncherOptions {
   /// Name or path of the coupler, resolved like a `solver:` value.
@@ -50,6 +51,12 @@ public:
   /// SIGINT/SIGTERM stopped it. Every child has been reaped when it returns.
   int run(const std::string& scenePath);
   int run(const config::Scene& scene);
+
+  /// `systole quantities`: the scene's output.quantities computed on `outputDir` (empty: the
+  /// scene's output directory), written to quantities.csv there and printed. Returns exitOk when
+  /// none failed, exitQuantityFailed when one did (outside its tolerance, or not computable),
+  /// exitConfigError for an invalid scene or one without quantities.
+  int quantities(const std::string& scenePath, const std::string& outputDir);
 
 private:
   std::optional<config::Scene> load(const std::string& scenePath);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     return exitConfigError;
   case CommandLine::Command::Check:
   case CommandLine::Command::Run:
+  case CommandLine::Command::Quantities:
     break;
   }
   LauncherOptions options;
@@ -24,8 +25,11 @@ int main(int argc, char** argv) {
   options.terminal = ::isatty(STDOUT_FILENO) == 1;
   Launcher launcher(options);
   try {
-    return commandLine.command == CommandLine::Command::Check ? launcher.check(commandLine.scene)
-                                                              : launcher.run(commandLine.scene);
+    switch (commandLine.command) {
+    case CommandLine::Command::Check: return launcher.check(commandLine.scene);
+    case CommandLine::Command::Quantities: return launcher.quantities(commandLine.scene, commandLine.output);
+    default: return launcher.run(commandLine.scene);
+    }
   } catch (const std::exception& e) {
     // Only resource failures (no pipes, no fork) get here; every child is reaped by then.
     std::cerr << "systole: " << e.what() << '\n';

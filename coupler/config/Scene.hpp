@@ -1,6 +1,7 @@
 #pragma once
 // The validated scene: plain structs, no YAML. SceneLoader builds them (parse + validate, with
 // file:line errors); factories elsewhere build components from them. Units are SI throughout.
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <string>
@@ -166,16 +167,51 @@ struct CouplingSettings {
 };
 
 struct WatchPoint {
-  std::string name;               ///< output file watch-<name>.csv
+  std::string name;               ///< output file watch-<name>.csv (watchFile())
   std::string mesh;               ///< a mesh of some participant
   std::vector<double> point;      ///< 3 coordinates; the nearest vertex is watched
+};
+
+/// The file the coupler writes a watch point to, relative to the output directory.
+inline std::string watchFile(const std::string& watchPoint) { return "watch-" + watchPoint + ".csv"; }
+
+/// How a quantity of interest turns a time series into one number (launcher/quantities/ has the
+/// definitions, in Reductions.hpp).
+enum class Reduction { Final, Min, Max, Mean, Amplitude, Frequency, Crossing };
+enum class CrossingDirection { Up, Down, Any };
+
+/// One `output.quantities:` entry: a named number the launcher computes after a run from a CSV
+/// time series in the output directory, optionally compared with a reference. SceneLoader rejects
+/// a key that does not apply to the reduction (periods: frequency only; threshold, direction:
+/// crossing only; scale: not for frequency).
+struct QuantitySettings {
+  std::string name;   ///< [A-Za-z0-9_-]+, unique: a row of quantities.csv
+  std::string file;   ///< relative to the output directory, e.g. watch-tip.csv
+  std::string column; ///< a column of `file`; its time column is `time`
+  Reduction reduce = Reduction::Final;
+  std::optional<double> from; ///< [s] only rows with time >= from are analysed; none: all
+  double scale = 1.0;         ///< values are multiplied by it first (e.g. 1000: m -> mm)
+  long periods = 1;           ///< frequency: averaged over the last `periods` periods, >= 1
+  double threshold = 0.0;     ///< crossing (required there), in scaled units
+  CrossingDirection direction = CrossingDirection::Any; ///< crossing
+  std::optional<double> reference; ///< expected value, in the result's unit; non-zero
+  std::optional<double> tolerance; ///< relative to |reference|, >= 0; needs a reference
+  int line = 0;                    ///< of the entry, for messages
 };
 
 struct OutputSettings {
   std::string dir = "out";       ///< relative to the working directory
   long every = 1;                ///< write watch points every N windows
   std::vector<WatchPoint> watch;
+  std::vector<QuantitySettings> quantities;
 };
+
+/// The output directory a run actually uses: $SYSTOLE_OUTPUT_DIR when set (it overrides the scene
+/// for every process of a run), else output.dir. Relative to the working directory.
+inline std::string outputDirectory(const OutputSettings& output) {
+  const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
+  return overridden && *overridden ? overridden : output.dir;
+}
 
 struct Scene {
   std::string file;              ///< path it was loaded from

@@ -346,6 +346,9 @@ void loadOutput(const Settings& output, Scene& scene) {
   out.every = output.integer("every", 1, Range::atLeast(1));
   std::map<std::string, int> names;
   for (const Settings& w : output.child("watch").elements()) loadWatchPoint(w, scene, names, out);
+  std::map<std::string, int> quantities;
+  for (const Settings& q : output.child("quantities").elements())
+    detail::loadQuantity(q, out, quantities, out.quantities);
   output.finish();
 }
 

@@ -3,6 +3,7 @@
 #include "Scene.hpp"
 #include "common/yaml/Settings.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,10 @@ bool isPlainName(const std::string& name);
 /// Reads `coupling:` (scheme, order, exchange, convergence, acceleration) into scene.coupling.
 /// Needs scene.participants filled in, since most of the section refers to them.
 void loadCoupling(const yaml::Settings& coupling, Scene& scene);
+
+/// Reads one `output.quantities:` entry into `out` (QuantityLoader.cpp). Needs output.watch read
+/// (a quantity may name a watch point's file); `names`: quantity name -> line, for duplicates.
+void loadQuantity(const yaml::Settings& quantity, const OutputSettings& output,
+                  std::map<std::string, int>& names, std::vector<QuantitySettings>& out);
 
 } // namespace systole::config::detail

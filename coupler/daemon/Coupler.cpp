@@ -25,10 +25,7 @@ namespace systole::daemon {
 
 namespace fs = std::filesystem;
 
-std::string outputDirectory(const config::Scene& scene) {
-  if (const char* env = std::getenv("SYSTOLE_OUTPUT_DIR"); env && *env) return env;
-  return scene.output.dir;
-}
+std::string outputDirectory(const config::Scene& scene) { return config::outputDirectory(scene.output); }
 
 std::string addressFilePath(const config::Scene& scene) {
   return outputDirectory(scene) + "/.systole/coupler";

@@ -12,7 +12,7 @@ WatchPoints::WatchPoints(const config::OutputSettings& output, const std::string
     const mesh::Mesh* mesh = meshes.at(w.mesh);
     Watch watch;
     watch.vertex = mesh::VertexIndex(*mesh).nearest(w.point.data());
-    const std::string path = dir + "/watch-" + w.name + ".csv";
+    const std::string path = dir + "/" + config::watchFile(w.name);
     watch.out = std::make_unique<std::ofstream>(path);
     if (!*watch.out) throw Error("cannot write " + path);
     watch.out->precision(12);
