@@ -192,6 +192,8 @@ void CouplingRun::onCouplerStdout(const std::string& line) {
     display_.update(*progress, elapsed());
   } else if (auto* summary = std::get_if<Summary>(&parsed)) {
     summary_.setSummary(*summary);
+  } else if (auto* timing = std::get_if<Timing>(&parsed)) {
+    summary_.setTiming(*timing);
   } else if (std::holds_alternative<Unrecognized>(parsed) || !options_.quiet || isErrorLine(line)) {
     // An @systole line we cannot read is shown as is: it may matter, and it must not break the run.
     display_.print(*options_.out, prefixed("coupler", line));

@@ -109,6 +109,30 @@ CouplerLine parseSummary(FieldReader& r, std::string& reason) {
   return s;
 }
 
+// solve.<P>= keys are the participants' (the coupler's order is the words' order).
+CouplerLine parseTiming(FieldReader& r, std::string& reason, const std::vector<std::string_view>& w) {
+  Timing t;
+  t.windows = r.integer("windows", 0);
+  t.wall = r.number("wall");
+  for (std::size_t i = 2; i < w.size() && r.ok(); ++i) {
+    const std::string_view key = w[i].substr(0, w[i].find('='));
+    if (key.substr(0, 6) != "solve." || key.size() == 6) continue;
+    t.solves.emplace_back(std::string(key.substr(6)), r.number(key));
+  }
+  t.mapping = r.number("mapping");
+  t.acceleration = r.number("acceleration");
+  t.convergence = r.number("convergence");
+  t.waiting = r.number("waiting");
+  const long overlapping = r.integer("overlapping", 0);
+  bool negative = t.wall < 0 || t.mapping < 0 || t.acceleration < 0 || t.convergence < 0 || t.waiting < 0;
+  for (const auto& [name, seconds] : t.solves) negative = negative || seconds < 0;
+  if (r.ok() && negative) reason = "a time is negative";
+  if (r.ok() && overlapping > 1) reason = "overlapping=" + std::to_string(overlapping) + " is not 0 or 1";
+  if (!r.ok()) return Unrecognized{reason};
+  t.overlapping = overlapping == 1;
+  return t;
+}
+
 } // namespace
 
 CouplerLine ProgressParser::parse(std::string_view line) {
@@ -121,11 +145,13 @@ CouplerLine ProgressParser::parse(std::string_view line) {
     if (w.size() != 3) return Unrecognized{"expected exactly one address after 'listening'"};
     return Listening{std::string(w[2])};
   }
-  if (kind != "progress" && kind != "summary") return Unrecognized{"unknown message kind '" + std::string(kind) + "'"};
+  if (kind != "progress" && kind != "summary" && kind != "timing")
+    return Unrecognized{"unknown message kind '" + std::string(kind) + "'"};
   std::string reason;
   auto f = fields(w, reason);
   if (!f) return Unrecognized{reason};
   FieldReader reader(*f, reason);
+  if (kind == "timing") return parseTiming(reader, reason, w);
   return kind == "progress" ? parseProgress(reader, reason) : parseSummary(reader, reason);
 }
 

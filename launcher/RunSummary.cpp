@@ -46,6 +46,7 @@ std::string RunSummary::format(const std::string& scene, long plannedWindows, do
     out << " (coupler " << number << " s)";
   }
   out << '\n';
+  if (timing_) out << timingText();
   out << "  output        " << outputDir << '\n';
   std::size_t width = 14; // the label column above
   for (const auto& p : processes_) width = std::max(width, p.name.size() + 2);
@@ -56,6 +57,32 @@ std::string RunSummary::format(const std::string& scene, long plannedWindows, do
     out << '\n';
   }
   return out.str();
+}
+
+std::string RunSummary::timingText() const {
+  const Timing& t = *timing_;
+  std::vector<std::pair<std::string, double>> parts;
+  for (const auto& [name, seconds] : t.solves) parts.emplace_back(name + " solve", seconds);
+  parts.insert(parts.end(), {{"mapping", t.mapping}, {"acceleration", t.acceleration},
+                             {"convergence", t.convergence}, {"waiting/transfer", t.waiting}});
+  const auto share = [&](double seconds) { return t.wall > 0 ? 100.0 * seconds / t.wall : 0.0; };
+  char text[160];
+  std::snprintf(text, sizeof text, "  time split    over %ld windows, %.3g s: ", t.windows, t.wall);
+  std::string out = text;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::snprintf(text, sizeof text, "%s%s %.0f %%", i ? ", " : "", parts[i].first.c_str(), share(parts[i].second));
+    out += text;
+  }
+  if (t.overlapping) out += " (parallel scheme: the solves overlap, so the shares may add up to more than 100 %)";
+  out += '\n';
+  std::size_t width = 0;
+  for (const auto& part : parts) width = std::max(width, part.first.size());
+  for (const auto& [name, seconds] : parts) {
+    std::snprintf(text, sizeof text, "%-*s  %9.3g s  %9.3g s/window  %3.0f %%", static_cast<int>(width), name.c_str(),
+                  seconds, t.windows > 0 ? seconds / static_cast<double>(t.windows) : 0.0, share(seconds));
+    out += "                  " + std::string(text) + '\n';
+  }
+  return out;
 }
 
 } // namespace systole::launcher

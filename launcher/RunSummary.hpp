@@ -16,6 +16,7 @@ class RunSummary {
 public:
   void addProgress(const Progress& progress);
   void setSummary(const Summary& summary) { summary_ = summary; }
+  void setTiming(const Timing& timing) { timing_ = timing; }
   /// `note` explains a status the launcher caused, e.g. "stopped by the launcher".
   void addProcess(std::string name, std::optional<ExitStatus> status, std::string note = {});
 
@@ -28,6 +29,9 @@ public:
   ///     windows       100 of 100
   ///     iterations    1234 total, 12.3 per window
   ///     ...
+  ///     time split    over 100 windows, 21.2 s: Fluid solve 61 %, Solid solve 30 %, ..., waiting/transfer 6 %
+  ///                     Fluid solve         12.9 s    0.129 s/window    61 %
+  ///                     ...
   std::string format(const std::string& scene, long plannedWindows, double wallSeconds, const std::string& outputDir,
                      const std::string& verdict) const;
 
@@ -42,7 +46,11 @@ private:
     std::string note;
   };
   std::map<long, Window> windows_; ///< by window number; a repeated report replaces the first
+  /// The time split block (format()'s "time split" lines).
+  std::string timingText() const;
+
   std::optional<Summary> summary_;
+  std::optional<Timing> timing_;
   std::vector<Process> processes_;
 };
 

@@ -12,6 +12,7 @@
 #include "common/transport/OmpiServer.hpp"
 #include "common/transport/SocketChannel.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -220,6 +221,8 @@ public:
     writeCheckpoint_ = step.writeCheckpoint;
     windowComplete_ = step.action != protocol::StepAction::RepeatWindow;
     if (step.action == protocol::StepAction::Finish) state_ = State::Finished;
+    // The solver's part starts now: decoding and copying the data above was transfer.
+    stepReceived_ = std::chrono::steady_clock::now();
   }
 
   void advance(double dt) {
@@ -237,6 +240,7 @@ public:
     // The write buffers lend their values to the message for encoding (no copy) and get them back.
     protocol::Advance msg;
     msg.window = window_;
+    msg.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stepReceived_).count();
     for (auto& [key, b] : writes_)
       msg.data.push_back(protocol::DataBlock{key.first, key.second, b.dimension, std::move(b.values)});
     protocol::Frame frame = protocol::encode(msg);
@@ -274,6 +278,7 @@ public:
   long window_ = 0;
   double windowSize_ = 0.0, timeInWindow_ = 0.0;
   bool readCheckpoint_ = false, writeCheckpoint_ = false, windowComplete_ = false;
+  std::chrono::steady_clock::time_point stepReceived_{}; ///< when the last Step was taken in
 };
 
 // --- public API: checks here, work in Impl ------------------------------------------------------

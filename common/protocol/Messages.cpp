@@ -153,6 +153,7 @@ Step decodeStep(const Frame& f) {
 Frame encode(const Advance& m) {
   ByteWriter w;
   w.put<std::int64_t>(m.window);
+  w.put<double>(m.solveSeconds);
   putBlocks(w, m.data);
   return frameOf(MessageType::Advance, w);
 }
@@ -160,6 +161,7 @@ Advance decodeAdvance(const Frame& f) {
   auto r = readerFor(f, MessageType::Advance);
   Advance m;
   m.window = r.get<std::int64_t>();
+  m.solveSeconds = r.get<double>();
   m.data = getBlocks(r);
   r.expectEnd();
   return m;

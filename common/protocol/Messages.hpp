@@ -82,6 +82,9 @@ inline Step withoutData(const Step& step) {
 struct Advance {
   std::int64_t window = 0; ///< the window the participant completed (consistency check)
   std::vector<DataBlock> data;
+  /// [s] the solver's time for this part: from receiving the last Step to sending this Advance
+  /// (subcycles included), measured by the adapter; for the coupler's timing.csv.
+  double solveSeconds = 0.0;
 };
 
 struct Abort {

@@ -2,6 +2,7 @@
 
 #include "ParticipantHub.hpp"
 #include "coupler/io/IterationLog.hpp"
+#include "coupler/io/TimingLog.hpp"
 #include "coupler/io/WatchPoints.hpp"
 #include "coupler/mapping/MappingFactory.hpp"
 #include "coupler/scheme/CouplingScheme.hpp"
@@ -36,10 +37,11 @@ namespace {
 /// Progress and iteration outputs per window.
 class Reporter : public scheme::WindowObserver {
 public:
-  Reporter(io::IterationLog& log, io::WatchPoints& watch, long every)
-      : log_(log), watch_(watch), every_(every) {}
+  Reporter(io::IterationLog& log, io::TimingLog& timing, io::WatchPoints& watch, long every)
+      : log_(log), timing_(timing), watch_(watch), every_(every) {}
   void onWindow(const scheme::WindowReport& r) override {
     log_.write(r);
+    timing_.write(r);
     if ((r.window + 1) % every_ == 0 || r.window + 1 == r.windows) watch_.write(r.window, r.time);
     totalIterations += r.iterations;
     // Machine-readable for the launcher; stdout carries nothing else.
@@ -60,10 +62,21 @@ public:
 private:
   static constexpr std::chrono::milliseconds kFlushEvery{100};
   io::IterationLog& log_;
+  io::TimingLog& timing_;
   io::WatchPoints& watch_;
   long every_;
   std::chrono::steady_clock::time_point lastFlush_{};
 };
+
+/// The totals of timing.csv for the launcher's summary (see launcher/ProgressParser.hpp).
+void printTiming(const io::TimingLog& timing) {
+  const scheme::WindowTiming& t = timing.totals();
+  std::printf("@systole timing windows=%ld wall=%.6g", timing.windows(), timing.wallSeconds());
+  for (std::size_t i = 0; i < timing.participants().size(); ++i)
+    std::printf(" solve.%s=%.6g", timing.participants()[i].c_str(), t.solveSeconds[i]);
+  std::printf(" mapping=%.6g acceleration=%.6g convergence=%.6g waiting=%.6g overlapping=%d\n", t.mappingSeconds,
+              t.accelerationSeconds, t.convergenceSeconds, t.waitingSeconds, timing.overlapping() ? 1 : 0);
+}
 
 /// Removes the address file however the run ends, so no participant connects to a dead run.
 struct AddressFile {
@@ -168,18 +181,21 @@ int Coupler::run() {
     for (const auto& [name, p] : scene_.participants)
       for (const auto& m : p.meshes) meshes[m] = &hub.mesh(m);
     io::IterationLog iterations(outDir + "/iterations.csv");
+    io::TimingLog timing(outDir + "/timing.csv", !config::isSerial(scene_.coupling.scheme));
     io::WatchPoints watch(scene_.output, outDir, data, meshes);
-    Reporter reporter(iterations, watch, scene_.output.every);
+    Reporter reporter(iterations, timing, watch, scene_.output.every);
     const long unconverged = scheme::makeScheme(scene_, data, hub, reporter)->run();
     hub.finish(scene_.coupler.peerTimeout);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    printTiming(timing);
     std::printf("@systole summary windows=%ld iterations=%ld unconverged=%ld wall=%.3f\n",
                 scene_.time.windows, reporter.totalIterations, unconverged, wall);
     std::fflush(stdout);
     log::info("done: ", scene_.time.windows, " windows, ", reporter.totalIterations,
               " iterations (", static_cast<double>(reporter.totalIterations) / scene_.time.windows,
               " per window), ", unconverged, " unconverged, ", wall, " s; outputs in ", outDir);
+    log::info(timing.split());
     listener.stop();
     return 0;
   } catch (const Error& e) {

@@ -310,6 +310,8 @@ protocol::Advance ParticipantHub::awaitAdvance(const std::string& participant) {
       lost(l, k, "sent window " + std::to_string(part.window + 1) + " with " +
                      std::to_string(part.data.size()) + " data while rank 0 sent window " +
                      std::to_string(whole.window + 1) + " with " + std::to_string(whole.data.size()));
+    // The ranks solve at once: the participant took as long as its slowest rank.
+    whole.solveSeconds = std::max(whole.solveSeconds, part.solveSeconds);
     for (std::size_t b = 0; b < part.data.size(); ++b) {
       if (part.data[b].mesh != whole.data[b].mesh || part.data[b].data != whole.data[b].data)
         lost(l, k, "sent data '" + part.data[b].data + "' where rank 0 sent '" + whole.data[b].data + "'");

@@ -2,9 +2,8 @@
 
 #include "SerialScheme.hpp"
 #include "StepBuilder.hpp"
+#include "Stopwatch.hpp"
 #include "common/Error.hpp"
-
-#include <chrono>
 
 namespace systole::scheme {
 
@@ -13,17 +12,16 @@ using protocol::StepAction;
 ParallelScheme::ParallelScheme(const config::Scene& scene, std::vector<CouplingData>& data,
                                SchemeIo& io, WindowObserver& observer)
     : scene_(scene), data_(data), io_(io), observer_(observer),
-      implicit_(config::isImplicit(scene.coupling.scheme)) {
+      implicit_(config::isImplicit(scene.coupling.scheme)), timer_(scene.coupling.order, true) {
   if (implicit_) control_.emplace(scene, data, [](std::size_t) { return true; });
 }
 
 void ParallelScheme::sendAll(StepAction action, long window) {
   for (const auto& p : scene_.coupling.order)
-    io_.sendStep(p, buildStep(scene_, data_, p, action, window, implicit_));
+    io_.sendStep(p, buildStep(scene_, data_, p, action, window, implicit_, timer_.mappingSeconds()));
 }
 
 long ParallelScheme::run() {
-  using Clock = std::chrono::steady_clock;
   const long windows = scene_.time.windows;
   const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
   long unconverged = 0;
@@ -34,32 +32,42 @@ long ParallelScheme::run() {
   for (std::size_t i = 0; i < data_.size(); ++i) all.push_back(i);
   const auto reference = [&](std::size_t i) -> const Eigen::VectorXd& { return data_[i].sent; };
 
-  sendAll(StepAction::NewWindow, 0);
   for (long window = 0; window < windows; ++window) {
-    const auto start = Clock::now();
+    // The window's wall time includes mapping its first Steps.
+    timer_.startWindow();
     if (control_) control_->startWindow(window);
+    sendAll(StepAction::NewWindow, window);
     bool converged = !implicit_;
     long iteration = 0;
     while (true) {
       ++iteration;
       // Everyone is solving now; collect in order (the transport watches all of them meanwhile).
       try {
-        for (const auto& p : scene_.coupling.order)
-          acceptAdvance(data_, p, io_.awaitAdvance(p), window);
+        for (const auto& p : scene_.coupling.order) {
+          const protocol::Advance advance = io_.awaitAdvance(p);
+          timer_.solved(p, advance.solveSeconds);
+          acceptAdvance(data_, p, advance, window);
+        }
       } catch (const PeerError& e) {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      if (control_) converged = control_->measure(iteration, report, reference);
+      timer_.iterationDone();
+      if (control_) {
+        Stopwatch convergence(timer_.convergenceSeconds());
+        converged = control_->measure(iteration, report, reference);
+      }
       if (!implicit_ || converged || iteration >= maxIterations) break;
-      control_->accelerate(all);
+      {
+        Stopwatch acceleration(timer_.accelerationSeconds());
+        control_->accelerate(all);
+      }
       sendAll(StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,
-                             window, iteration, converged, maxIterations,
-                             std::chrono::duration<double>(Clock::now() - start).count(), unconverged);
-    sendAll(window + 1 == windows ? StepAction::Finish : StepAction::NewWindow, window + 1);
+                             window, iteration, converged, maxIterations, timer_, unconverged);
   }
+  sendAll(StepAction::Finish, windows);
   return unconverged;
 }
 

@@ -6,6 +6,7 @@
 // Residual of every data: r = x~ - x, its output minus what its reader used.
 #include "CouplingScheme.hpp"
 #include "ImplicitControl.hpp"
+#include "WindowTimer.hpp"
 
 #include <optional>
 
@@ -25,6 +26,7 @@ private:
   SchemeIo& io_;
   WindowObserver& observer_;
   bool implicit_;
+  WindowTimer timer_;
   std::optional<ImplicitControl> control_;
 };
 

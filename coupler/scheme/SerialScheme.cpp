@@ -1,10 +1,9 @@
 #include "SerialScheme.hpp"
 
 #include "StepBuilder.hpp"
+#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
-
-#include <chrono>
 
 namespace systole::scheme {
 
@@ -14,18 +13,20 @@ SerialScheme::SerialScheme(const config::Scene& scene, std::vector<CouplingData>
                            SchemeIo& io, WindowObserver& observer)
     : scene_(scene), data_(data), io_(io), observer_(observer),
       first_(scene.coupling.order.at(0)), second_(scene.coupling.order.at(1)),
-      implicit_(config::isImplicit(scene.coupling.scheme)) {
+      implicit_(config::isImplicit(scene.coupling.scheme)), timer_({first_, second_}, false) {
   if (implicit_)
     control_.emplace(scene, data, [&](std::size_t i) { return data_[i].settings.from == second_; });
 }
 
-protocol::Step SerialScheme::stepFor(const std::string& participant, StepAction action,
-                                     long window) const {
-  return buildStep(scene_, data_, participant, action, window, implicit_);
+void SerialScheme::send(const std::string& participant, StepAction action, long window) {
+  io_.sendStep(participant, buildStep(scene_, data_, participant, action, window, implicit_,
+                                      timer_.mappingSeconds()));
 }
 
 void SerialScheme::receive(const std::string& participant, long window) {
-  acceptAdvance(data_, participant, io_.awaitAdvance(participant), window);
+  const protocol::Advance advance = io_.awaitAdvance(participant);
+  timer_.solved(participant, advance.solveSeconds);
+  acceptAdvance(data_, participant, advance, window);
   // The second participant reads the first's data right away; the other direction waits for
   // the convergence check (and acceleration).
   if (participant == first_)
@@ -34,7 +35,6 @@ void SerialScheme::receive(const std::string& participant, long window) {
 }
 
 long SerialScheme::run() {
-  using Clock = std::chrono::steady_clock;
   const long windows = scene_.time.windows;
   const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
   long unconverged = 0;
@@ -48,38 +48,40 @@ long SerialScheme::run() {
     return data_[i].settings.from == second_ ? data_[i].sent : data_[i].previousOutput;
   };
 
-  io_.sendStep(first_, stepFor(first_, StepAction::NewWindow, 0));
   for (long window = 0; window < windows; ++window) {
-    const auto start = Clock::now();
+    // The window's wall time includes mapping its first Step.
+    timer_.startWindow();
     if (control_) control_->startWindow(window);
+    send(first_, StepAction::NewWindow, window);
     bool converged = !implicit_;
     long iteration = 0;
     while (true) {
       ++iteration;
       try {
         receive(first_, window);
-        io_.sendStep(second_, stepFor(second_, iteration == 1 ? StepAction::NewWindow
-                                                              : StepAction::RepeatWindow,
-                                      window));
+        send(second_, iteration == 1 ? StepAction::NewWindow : StepAction::RepeatWindow, window);
         receive(second_, window);
       } catch (const PeerError& e) {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      if (control_) converged = control_->measure(iteration, report, reference);
+      timer_.iterationDone();
+      if (control_) {
+        Stopwatch convergence(timer_.convergenceSeconds());
+        converged = control_->measure(iteration, report, reference);
+      }
       if (!implicit_ || converged || iteration >= maxIterations) break;
-      control_->accelerate(secondsData);
-      io_.sendStep(first_, stepFor(first_, StepAction::RepeatWindow, window));
+      {
+        Stopwatch acceleration(timer_.accelerationSeconds());
+        control_->accelerate(secondsData);
+      }
+      send(first_, StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,
-                             window, iteration, converged, maxIterations,
-                             std::chrono::duration<double>(Clock::now() - start).count(), unconverged);
-
-    const bool last = window + 1 == windows;
-    io_.sendStep(first_, stepFor(first_, last ? StepAction::Finish : StepAction::NewWindow,
-                                 window + 1));
-    if (last) io_.sendStep(second_, stepFor(second_, StepAction::Finish, window + 1));
+                             window, iteration, converged, maxIterations, timer_, unconverged);
   }
+  send(first_, StepAction::Finish, windows);
+  send(second_, StepAction::Finish, windows);
   return unconverged;
 }
 

@@ -11,6 +11,7 @@
 // previous iteration.
 #include "CouplingScheme.hpp"
 #include "ImplicitControl.hpp"
+#include "WindowTimer.hpp"
 
 #include <optional>
 
@@ -23,8 +24,7 @@ public:
   long run() override;
 
 private:
-  protocol::Step stepFor(const std::string& participant, protocol::StepAction action,
-                         long window) const;
+  void send(const std::string& participant, protocol::StepAction action, long window);
   void receive(const std::string& participant, long window);
 
   const config::Scene& scene_;
@@ -33,6 +33,7 @@ private:
   WindowObserver& observer_;
   std::string first_, second_;
   bool implicit_;
+  WindowTimer timer_;
   std::optional<ImplicitControl> control_;
 };
 

@@ -1,5 +1,6 @@
 #include "StepBuilder.hpp"
 
+#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 
@@ -7,16 +8,18 @@ namespace systole::scheme {
 
 protocol::Step buildStep(const config::Scene& scene, const std::vector<CouplingData>& data,
                          const std::string& participant, protocol::StepAction action, long window,
-                         bool implicit) {
+                         bool implicit, double& mappingSeconds) {
   protocol::Step step;
   step.action = action;
   step.writeCheckpoint = implicit && action == protocol::StepAction::NewWindow;
   step.window = window;
   step.windowSize = scene.time.window;
   step.windowStart = static_cast<double>(window) * scene.time.window;
-  if (action != protocol::StepAction::Finish)
+  if (action != protocol::StepAction::Finish) {
+    Stopwatch mapping(mappingSeconds);
     for (const auto& d : data)
       if (d.settings.to == participant) step.data.push_back(d.mappedForReader());
+  }
   return step;
 }
 
@@ -54,15 +57,18 @@ void reportUnconverged(const config::Scene& scene, long window, long maxIteratio
 
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,
                WindowReport& report, WindowObserver& observer, long window, long iterations,
-               bool converged, long maxIterations, double wallSeconds, long unconverged) {
+               bool converged, long maxIterations, WindowTimer& timer, long unconverged) {
   if (!converged) reportUnconverged(scene, window, maxIterations, unconverged);
-  if (control) control->windowDone(converged);
+  if (control) {
+    Stopwatch acceleration(timer.accelerationSeconds());
+    control->windowDone(converged);
+  }
   for (auto& d : data) d.sent = d.output;
   report.window = window;
   report.time = static_cast<double>(window + 1) * scene.time.window;
   report.iterations = iterations;
   report.converged = converged;
-  report.wallSeconds = wallSeconds;
+  timer.finishWindow(report);
   observer.onWindow(report);
   return converged ? 0 : 1;
 }

@@ -4,15 +4,17 @@
 #include "CouplingData.hpp"
 #include "ImplicitControl.hpp"
 #include "WindowReport.hpp"
+#include "WindowTimer.hpp"
 #include "common/protocol/Messages.hpp"
 
 #include <vector>
 
 namespace systole::scheme {
 
+/// The Step `participant` gets; the time spent mapping its read data is added to `mappingSeconds`.
 protocol::Step buildStep(const config::Scene& scene, const std::vector<CouplingData>& data,
                          const std::string& participant, protocol::StepAction action, long window,
-                         bool implicit);
+                         bool implicit, double& mappingSeconds);
 /// Copies the participant's written data into `output` (previous output kept), after checking
 /// window, presence, size and finiteness. Throws PeerError/DataError naming the participant.
 void acceptAdvance(std::vector<CouplingData>& data, const std::string& participant,
@@ -24,11 +26,12 @@ void acceptAdvance(std::vector<CouplingData>& data, const std::string& participa
 inline constexpr long kLoggedUnconverged = 3;
 void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier);
 /// Ends a window the same way in every scheme: unconverged handling, acceleration bookkeeping
-/// (`control` may be null for explicit schemes), the next window starting from the converged
-/// values (not from a relaxed guess), and the report. `unconverged`: windows that did not converge
-/// before this one. Returns 1 if this window did not converge.
+/// (`control` may be null for explicit schemes; timed as acceleration), the next window starting
+/// from the converged values (not from a relaxed guess), the window's timing, and the report.
+/// `unconverged`: windows that did not converge before this one. Returns 1 if this window did not
+/// converge.
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,
                WindowReport& report, WindowObserver& observer, long window, long iterations,
-               bool converged, long maxIterations, double wallSeconds, long unconverged);
+               bool converged, long maxIterations, WindowTimer& timer, long unconverged);
 
 } // namespace systole::scheme

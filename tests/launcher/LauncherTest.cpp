@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 using namespace systole;
@@ -69,6 +70,11 @@ const std::string listening = "echo '@systole listening tcp://127.0.0.1:45678'\n
 
 bool contains(const std::ostringstream& stream, const std::string& text) {
   return stream.str().find(text) != std::string::npos;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 } // namespace
@@ -154,6 +160,107 @@ TEST_CASE("Launcher runs a scene to the end and sums it up", "[launcher][Launche
   CHECK(contains(run.out, "output        " + run.dir.file("out")));
   CHECK(contains(run.out, "coupler       exited with code 0"));
   CHECK(contains(run.out, "Solid         exited with code 0"));
+}
+
+TEST_CASE("Launcher prints the time split, then the quantities once every process exited", "[launcher][Launcher]") {
+  FakeRun run;
+  // The coupler writes the watch file; the participant exits last, after appending a row: the
+  // quantities must see it (they are computed after every process exited).
+  const std::string watch = run.dir.file("out/watch-tip.csv");
+  run.coupler(listening + "mkdir -p " + run.dir.file("out") + "\nprintf 'window,time,Displacement_y\\n1,0.1,1\\n2,0.2,3\\n' > " +
+              watch + "\n"
+              "echo '@systole progress window=3 windows=3 time=0.3 iterations=2 converged=1'\n"
+              "echo '@systole timing windows=3 wall=0.2 solve.Fluid=0.15 mapping=0.01 acceleration=0 convergence=0.01 "
+              "waiting=0.03 overlapping=0'\n"
+              "echo '@systole summary windows=3 iterations=6 unconverged=0 wall=0.25'\n");
+  run.participant("Fluid", "sleep 0.3\nprintf '3,0.3,2\\n' >> " + watch + "\n");
+  run.scene.time.windows = 3;
+  run.scene.output.watch.push_back({"tip", "M", {0, 0, 0}});
+  config::QuantitySettings peak;
+  peak.name = "peak";
+  peak.file = "watch-tip.csv";
+  peak.column = "Displacement_y";
+  peak.reduce = config::Reduction::Max;
+  peak.reference = 3.0;
+  peak.tolerance = 0.01;
+  config::QuantitySettings last = peak;
+  last.name = "last";
+  last.reduce = config::Reduction::Final;
+  run.scene.output.quantities = {peak, last};
+
+  CHECK(run.run() == exitOk); // a failed quantity does not fail the run: `systole quantities` judges
+  INFO("stdout:\n" << run.out.str() << "\nstderr:\n" << run.err.str());
+  const std::string out = run.out.str();
+  const auto summary = out.find("scene fake: finished");
+  const auto split = out.find("  time split    over 3 windows, 0.2 s: Fluid solve 75 %, mapping 5 %, acceleration 0 %, "
+                              "convergence 5 %, waiting/transfer 15 %\n");
+  const auto table = out.find("  quantities    1 of 2 pass (" + run.dir.file("out") + "/quantities.csv)\n");
+  CHECK(summary != std::string::npos);
+  CHECK(split != std::string::npos);
+  CHECK(table != std::string::npos);
+  CHECK(summary < split);
+  CHECK(split < table);
+  CHECK(contains(run.out, "    peak  3      3          0 %     1 %        pass\n"));
+  CHECK(contains(run.out, "    last  2      3          33.3 %  1 %        FAIL\n"));
+  std::ifstream csv(run.dir.file("out/quantities.csv"));
+  std::string header, first, second;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  CHECK(header == "name,value,reference,relative_error,tolerance,pass,note");
+  CHECK(first == "peak,3,3,0,0.01,1,");
+  CHECK(second == "last,2,3,0.3333333333,0.01,0,");
+}
+
+TEST_CASE("Launcher quantities recomputes from an output directory: exit 0, 3 or 2", "[launcher][Launcher]") {
+  TempDir dir;
+  const std::string scene = writeFile(dir.file("scene.yaml"), R"(scene: q
+time: {window: 0.1, end: 0.3}
+participants:
+  A: {solver: a, mesh: MA}
+  B: {solver: b, mesh: MB}
+coupling:
+  scheme: serial-explicit
+  order: [A, B]
+  exchange: [{data: Pressure, from: A, to: B}]
+output:
+  dir: )" + dir.file("out") + R"(
+  quantities:
+    - {name: p-end, file: forces.csv, column: fx, reduce: final, reference: 2, tolerance: 0.01}
+)");
+  std::filesystem::create_directories(dir.file("out"));
+  std::filesystem::create_directories(dir.file("elsewhere"));
+  writeFile(dir.file("out/forces.csv"), "time,fx\n0.1,1\n0.2,2\n");
+  writeFile(dir.file("elsewhere/forces.csv"), "time,fx\n0.1,1\n0.2,2.5\n");
+  std::ostringstream out, err;
+  LauncherOptions options;
+  options.out = &out;
+  options.err = &err;
+  Launcher launcher(options);
+  CHECK(launcher.quantities(scene, "") == exitOk);
+  CHECK(out.str().find("    p-end  2      2          0 %    1 %        pass\n") != std::string::npos);
+  CHECK(std::filesystem::exists(dir.file("out/quantities.csv")));
+  out.str("");
+  CHECK(launcher.quantities(scene, dir.file("elsewhere")) == exitQuantityFailed);
+  CHECK(out.str().find("    p-end  2.5    2          25 %   1 %        FAIL\n") != std::string::npos);
+  CHECK(std::filesystem::exists(dir.file("elsewhere/quantities.csv")));
+  out.str("");
+  CHECK(launcher.quantities(scene, dir.file("nowhere")) == exitQuantityFailed);
+  CHECK(err.str().find("systole: no output directory " + dir.file("nowhere") +
+                       " (run the scene first, or pass --output DIR)") != std::string::npos);
+  CHECK(out.str().find("FAIL: cannot read " + dir.file("nowhere") + "/forces.csv: No such file or directory") !=
+        std::string::npos);
+
+  err.str("");
+  const std::string bad = writeFile(dir.file("bad.yaml"), readText(scene) + "    - {name: x, file: f.csv, column: fx, reduce: avg}\n");
+  CHECK(launcher.quantities(bad, "") == exitConfigError);
+  CHECK(err.str().find("bad.yaml:14: output.quantities[1].reduce: 'avg' is not one of") != std::string::npos);
+  err.str("");
+  std::string none = readText(scene);
+  none = none.substr(0, none.find("  quantities:"));
+  CHECK(launcher.quantities(writeFile(dir.file("none.yaml"), none), "") == exitConfigError);
+  CHECK(err.str() == dir.file("none.yaml") + ": output.quantities: the scene defines no quantities; add e.g. {name: tip, "
+                     "file: watch-tip.csv, column: Displacement_y, reduce: max}\n");
 }
 
 TEST_CASE("Launcher check reports solver config errors and missing solvers", "[launcher][Launcher]") {

@@ -38,6 +38,27 @@ TEST_CASE("ProgressParser reads the summary line", "[launcher][ProgressParser]")
   CHECK(s.wall == Approx(12.5));
 }
 
+TEST_CASE("ProgressParser reads the timing line, participants in the line's order", "[launcher][ProgressParser]") {
+  auto line = ProgressParser::parse("@systole timing windows=10 wall=2.5 solve.Solid=0.75 solve.Fluid=1.5 "
+                                    "mapping=0.05 acceleration=0.025 convergence=0.0125 waiting=0.1625 overlapping=0");
+  REQUIRE(std::holds_alternative<Timing>(line));
+  auto t = std::get<Timing>(line);
+  CHECK(t.windows == 10);
+  CHECK(t.wall == 2.5);
+  CHECK(t.solves == std::vector<std::pair<std::string, double>>{{"Solid", 0.75}, {"Fluid", 1.5}});
+  CHECK(t.mapping == 0.05);
+  CHECK(t.acceleration == 0.025);
+  CHECK(t.convergence == 0.0125);
+  CHECK(t.waiting == 0.1625);
+  CHECK_FALSE(t.overlapping);
+  CHECK(reasonOf(ProgressParser::parse("@systole timing windows=1 wall=1 solve.A=x mapping=0 acceleration=0 "
+                                       "convergence=0 waiting=0 overlapping=0")) == "solve.A='x' is not a finite number");
+  CHECK(reasonOf(ProgressParser::parse("@systole timing windows=1 wall=1 mapping=0 acceleration=0 convergence=0 "
+                                       "waiting=-1 overlapping=0")) == "a time is negative");
+  CHECK(reasonOf(ProgressParser::parse("@systole timing windows=1 wall=1 mapping=0 acceleration=0 convergence=0 "
+                                       "overlapping=0")) == "missing waiting=");
+}
+
 TEST_CASE("ProgressParser leaves ordinary lines alone", "[launcher][ProgressParser]") {
   CHECK(std::holds_alternative<PlainLine>(ProgressParser::parse("")));
   CHECK(std::holds_alternative<PlainLine>(ProgressParser::parse("[coupler] info: window 3 converged")));

@@ -36,6 +36,32 @@ TEST_CASE("RunSummary prefers the coupler's summary line", "[launcher][RunSummar
   CHECK(summary.format("s", 2, 0.0, "out", "finished").find("0.0 s (coupler 3.0 s)") != std::string::npos);
 }
 
+TEST_CASE("RunSummary prints the coupler's time split", "[launcher][RunSummary]") {
+  RunSummary summary;
+  summary.setSummary({2, 8, 0, 2.7});
+  Timing timing{2, 2.5, {{"Fluid", 1.5}, {"Solid", 0.75}}, 0.05, 0.025, 0.01, 0.16, false};
+  summary.setTiming(timing);
+  const std::string text = summary.format("fsi", 2, 3.0, "out", "finished");
+  CHECK(text.find("  wall time     3.0 s (coupler 2.7 s)\n"
+                  "  time split    over 2 windows, 2.5 s: Fluid solve 60 %, Solid solve 30 %, mapping 2 %, "
+                  "acceleration 1 %, convergence 0 %, waiting/transfer 6 %\n"
+                  "                  Fluid solve             1.5 s       0.75 s/window   60 %\n"
+                  "                  Solid solve            0.75 s      0.375 s/window   30 %\n"
+                  "                  mapping                0.05 s      0.025 s/window    2 %\n"
+                  "                  acceleration          0.025 s     0.0125 s/window    1 %\n"
+                  "                  convergence            0.01 s      0.005 s/window    0 %\n"
+                  "                  waiting/transfer       0.16 s       0.08 s/window    6 %\n"
+                  "  output        out\n") != std::string::npos);
+  timing.overlapping = true;
+  summary.setTiming(timing);
+  CHECK(summary.format("fsi", 2, 3.0, "out", "finished")
+            .find("waiting/transfer 6 % (parallel scheme: the solves overlap, so the shares may add up to more "
+                  "than 100 %)\n") != std::string::npos);
+  // Without a timing line (a run that failed midway) there is no split.
+  RunSummary failed;
+  CHECK(failed.format("fsi", 2, 3.0, "out", "FAILED").find("time split") == std::string::npos);
+}
+
 TEST_CASE("isErrorLine picks the lines --quiet keeps", "[launcher][ErrorLine]") {
   CHECK(isErrorLine("[Fluid:0] error: mesh Fluid-Nodes has no vertices"));
   CHECK(isErrorLine("Error: cannot open file"));

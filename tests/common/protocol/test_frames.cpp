@@ -106,3 +106,12 @@ TEST_CASE("messages round-trip and garbled payloads are refused", "[protocol]") 
   CHECK_THROWS_AS(decodeAdvance(lying), ProtocolError);
   CHECK_THROWS_WITH(decodeStep(encode(Refuse{"no"})), Catch::Contains("expected a Step"));
 }
+
+TEST_CASE("an Advance carries the solver's solve time", "[protocol]") {
+  Advance advance{7, {DataBlock{"Solid-Nodes", "Displacement", 3, {0.5, -1.0, 2.0}}}, 0.0421};
+  const Advance back = decodeAdvance(encode(advance));
+  CHECK(back.window == 7);
+  CHECK(back.solveSeconds == 0.0421);
+  REQUIRE(back.data.size() == 1);
+  CHECK(back.data[0].values == std::vector<double>{0.5, -1.0, 2.0});
+}
