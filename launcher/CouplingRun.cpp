@@ -151,8 +151,15 @@ int CouplingRun::conclude(Supervisor& supervisor) {
   auto output = std::filesystem::absolute(dir, ec).lexically_normal().string();
   double wall = std::chrono::duration<double>(Clock::now() - start_).count();
   *options_.out << summary_.format(scene_.name, scene_.time.windows, wall, output, verdict) << std::flush;
-  // Every process has exited: their files are complete. A run that never started wrote none.
-  if (!scene_.output.quantities.empty() && address_) reportQuantities(scene_, dir, *options_.out, *options_.err);
+  // Every process has exited: their files are complete. Those of a failed run end early, and a
+  // "final" value there could pass for the end's: not judged unless asked for.
+  if (!scene_.output.quantities.empty()) {
+    if (allOk && !failure_ && !stopSignal_)
+      reportQuantities(scene_, dir, *options_.out, *options_.err);
+    else
+      *options_.out << "  quantities    not computed: the run did not finish (systole quantities " << scene_.file
+                    << " computes them from what it wrote)\n" << std::flush;
+  }
   if (stopSignal_) return 128 + *stopSignal_;
   return allOk && !failure_ ? exitOk : exitFailure;
 }

@@ -48,7 +48,9 @@ public:
 
   /// check(), then the coupled run. Returns exitOk only when every process exited 0; the check's
   /// code when it failed; exitFailure when a process failed or the run was stuck; 128 + signal when
-  /// SIGINT/SIGTERM stopped it. Every child has been reaped when it returns.
+  /// SIGINT/SIGTERM stopped it. Every child has been reaped when it returns. A run that finished
+  /// then computes the scene's output.quantities (as quantities() does; they do not change the
+  /// exit code).
   int run(const std::string& scenePath);
   int run(const config::Scene& scene);
 

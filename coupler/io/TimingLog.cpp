@@ -11,7 +11,7 @@ namespace systole::io {
 TimingLog::TimingLog(const std::string& path, bool overlapping)
     : path_(path), out_(path), overlapping_(overlapping) {
   if (!out_) throw Error("cannot write " + path + ": " + std::strerror(errno));
-  out_.precision(6);
+  out_.precision(10); // as iterations.csv: the same wall_s
 }
 
 void TimingLog::write(const scheme::WindowReport& r) {

@@ -11,8 +11,9 @@
 //                       subcycles included), summed over the window's iterations; for P on N
 //                       ranks, per iteration its slowest rank.
 //   mapping_s           the coupler mapping (and converting) the data it sends in Steps
-//   acceleration_s      the coupler computing the next iterate (relaxation, quasi-Newton) and
-//                       keeping its history at the window's end
+//   acceleration_s      the coupler computing the next iterate (relaxation, quasi-Newton; without
+//                       acceleration, passing the output on) and keeping its history at the
+//                       window's end
 //   convergence_s       the coupler measuring residuals and checking for divergence
 //   waiting_s           the rest: wall_s - mapping_s - acceleration_s - convergence_s - the
 //                       critical solve, at least 0. That is transfer (encoding, sending and

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -54,11 +55,31 @@ std::optional<double> parse(const std::string& text) {
   return value;
 }
 
+// What a reader of "cannot read" wants next: the files that are there (a typo, another name).
+std::string whatIsThere(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir.empty() ? fs::path(".") : dir, ec)) return " (there is no directory " + dir.string() + ")";
+  std::vector<std::string> csv;
+  for (const auto& entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec))
+    if (entry.path().extension() == ".csv") csv.push_back(entry.path().filename().string());
+  std::sort(csv.begin(), csv.end());
+  constexpr std::size_t kListed = 8;
+  const std::size_t more = csv.size() > kListed ? csv.size() - kListed : 0;
+  csv.resize(std::min(csv.size(), kListed));
+  return " (" + dir.string() + " has " + (csv.empty() ? std::string("no .csv files") : joined(csv)) +
+         (more ? ", and " + std::to_string(more) + " more" : "") + ")";
+}
+
 } // namespace
 
 SeriesRead readSeries(const std::string& path, const std::string& column) {
   std::ifstream in(path);
-  if (!in) return {std::nullopt, "cannot read " + path + ": " + std::strerror(errno)};
+  if (!in) {
+    const int error = errno;
+    return {std::nullopt, "cannot read " + path + ": " + std::strerror(error) + (error == ENOENT ? whatIsThere(path) : "")};
+  }
   std::string line;
   if (!std::getline(in, line) || trimmed(line).empty()) return {std::nullopt, path + " is empty (no header line)"};
   const std::vector<std::string> header = cells(line);

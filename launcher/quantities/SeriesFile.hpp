@@ -18,7 +18,8 @@ struct SeriesRead {
 };
 
 /// Never throws on a file's contents or absence; the note says what is wrong, e.g.
-/// "out/fsi/fluid/forces.csv has no column 'fx2' (it has: time, fx, fy, fz); did you mean 'fx'?".
+/// "out/fsi/fluid/forces.csv has no column 'fx2' (it has: time, fx, fy, fz); did you mean 'fx'?",
+/// or for a missing file the .csv files its directory has.
 SeriesRead readSeries(const std::string& path, const std::string& column);
 
 } // namespace systole::quantities

@@ -85,6 +85,11 @@ TEST_CASE("Launcher stops everything when one participant fails", "[launcher][La
                           "echo 'coupler log' >&2\nsleep 20\n");
   run.participant("Fluid", "echo \"env $SYSTOLE_COUPLER $SYSTOLE_PARTICIPANT ${#SYSTOLE_TOKEN}\"\nsleep 20\n");
   run.participant("Solid", "sleep 0.5\necho 'error: matrix is singular' >&2\nexit 1\n");
+  config::QuantitySettings tip;
+  tip.name = "tip";
+  tip.file = "watch-tip.csv";
+  tip.column = "Displacement_y";
+  run.scene.output.quantities = {tip};
 
   CHECK(run.run() == exitFailure);
   INFO("stdout:\n" << run.out.str() << "\nstderr:\n" << run.err.str());
@@ -98,6 +103,10 @@ TEST_CASE("Launcher stops everything when one participant fails", "[launcher][La
   CHECK(contains(run.out, "Fluid         was killed by SIGTERM (stopped by the launcher)"));
   CHECK(run.gone("Fluid"));
   CHECK(run.gone("coupler"));
+  // A failed run's files end early: its quantities are not judged.
+  CHECK(contains(run.out, "  quantities    not computed: the run did not finish (systole quantities " + run.scene.file +
+                              " computes them from what it wrote)\n"));
+  CHECK_FALSE(std::filesystem::exists(run.dir.file("out/quantities.csv")));
 }
 
 TEST_CASE("Launcher's verdict names the participant the coupler reported, not the first to exit",
@@ -254,6 +263,9 @@ output:
   err.str("");
   const std::string bad = writeFile(dir.file("bad.yaml"), readText(scene) + "    - {name: x, file: f.csv, column: fx, reduce: avg}\n");
   CHECK(launcher.quantities(bad, "") == exitConfigError);
+  CHECK(err.str().find("bad.yaml:14: output.quantities[1].reduce: 'avg' is not one of") != std::string::npos);
+  err.str("");
+  CHECK(launcher.check(bad) == exitConfigError); // `systole check` reports them before any run
   CHECK(err.str().find("bad.yaml:14: output.quantities[1].reduce: 'avg' is not one of") != std::string::npos);
   err.str("");
   std::string none = readText(scene);

@@ -116,7 +116,8 @@ TEST_CASE("a quantity that cannot be computed fails with a note, and the others 
     CHECK_FALSE(results[i].value.has_value());
     CHECK(results[i].pass == false);
   }
-  CHECK(results[0].note == "cannot read " + out + "/fluid/forces-obstacle.csv: No such file or directory");
+  CHECK(results[0].note == "cannot read " + out + "/fluid/forces-obstacle.csv: No such file or directory (there is no "
+                               "directory " + out + "/fluid)");
   CHECK(results[1].note == out + "/watch-tip.csv has no column 'Displacement_z' (it has: time, Displacement_y); "
                                  "did you mean 'Displacement_y'?");
   CHECK(results[2].note == out + "/watch-tip.csv, column 'Displacement_y': needs 2 upward crossings of the "

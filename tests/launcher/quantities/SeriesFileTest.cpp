@@ -39,7 +39,11 @@ TEST_CASE("readSeries names the file, the column and the columns it has", "[quan
   CHECK(readSeries(watch, "Pressure").note ==
         watch + " has no column 'time' (it has: window, t, Pressure)");
   CHECK(readSeries(dir.file("missing.csv"), "fx").note ==
-        "cannot read " + dir.file("missing.csv") + ": No such file or directory");
+        "cannot read " + dir.file("missing.csv") + ": No such file or directory (" + dir.path().string() +
+            " has forces.csv, watch.csv)");
+  CHECK(readSeries(dir.file("fluid/forces.csv"), "fx").note == "cannot read " + dir.file("fluid/forces.csv") +
+                                                                  ": No such file or directory (there is no directory " +
+                                                                  dir.file("fluid") + ")");
   CHECK(readSeries(writeFile(dir.file("empty.csv"), ""), "fx").note == dir.file("empty.csv") + " is empty (no header line)");
   CHECK(readSeries(writeFile(dir.file("header.csv"), "time,fx\n"), "fx").note ==
         dir.file("header.csv") + " has no rows (only its header)");
