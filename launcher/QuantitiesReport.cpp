@@ -6,8 +6,7 @@
 
 namespace systole::launcher {
 
-bool reportQuantities(const config::Scene& scene, const std::string& outputDir, std::ostream& out,
-                      std::ostream& err) {
+bool reportQuantities(const config::Scene& scene, const std::string& outputDir, std::ostream& out, std::ostream& err) {
   const auto results = quantities::evaluateAll(scene.output.quantities, outputDir);
   const std::string csv = outputDir + "/quantities.csv";
   try {

@@ -11,7 +11,6 @@ namespace systole::launcher {
 /// Evaluates scene.output.quantities on `outputDir`, writes quantities.csv there and prints the
 /// table to `out`; a quantities.csv that cannot be written is said on `err`. Returns false when a
 /// quantity failed (pass 0: outside its tolerance, or not computable).
-bool reportQuantities(const config::Scene& scene, const std::string& outputDir, std::ostream& out,
-                      std::ostream& err);
+bool reportQuantities(const config::Scene& scene, const std::string& outputDir, std::ostream& out, std::ostream& err);
 
 } // namespace systole::launcher

@@ -26,10 +26,12 @@ void loadName(const Settings& name, std::map<std::string, int>& names, QuantityS
   out.name = name.string("");
   if (name.isScalar() && !isPlainName(out.name)) {
     name.error("quantity names may use only letters, digits, '_' and '-' (they are rows of "
-               "quantities.csv), got '" + out.name + "'");
+               "quantities.csv), got '" +
+               out.name + "'");
   } else if (!out.name.empty()) {
     if (auto [first, inserted] = names.emplace(out.name, name.line()); !inserted)
-      name.error("quantity '" + out.name + "' is already defined at line " + std::to_string(first->second));
+      name.error("quantity '" + out.name + "' is already defined at line " +
+                 std::to_string(first->second));
   }
 }
 
@@ -44,7 +46,8 @@ void loadFile(const Settings& file, const OutputSettings& output, QuantitySettin
   }
   if (out.file.front() == '/') {
     file.error("must be relative to the output directory ($SYSTOLE_OUTPUT_DIR, else output.dir), "
-               "e.g. watch-tip.csv or fluid/forces-obstacle.csv, got '" + out.file + "'");
+               "e.g. watch-tip.csv or fluid/forces-obstacle.csv, got '" +
+               out.file + "'");
     return;
   }
   const std::string prefix = "watch-", suffix = ".csv";
@@ -52,7 +55,8 @@ void loadFile(const Settings& file, const OutputSettings& output, QuantitySettin
       out.file.size() < prefix.size() + suffix.size() ||
       out.file.compare(out.file.size() - suffix.size(), suffix.size(), suffix) != 0)
     return;
-  const std::string watch = out.file.substr(prefix.size(), out.file.size() - prefix.size() - suffix.size());
+  const std::string watch =
+      out.file.substr(prefix.size(), out.file.size() - prefix.size() - suffix.size());
   std::vector<std::string> watched;
   for (const auto& w : output.watch) watched.push_back(w.name);
   if (std::find(watched.begin(), watched.end(), watch) == watched.end())
@@ -62,8 +66,8 @@ void loadFile(const Settings& file, const OutputSettings& output, QuantitySettin
 
 } // namespace
 
-void loadQuantity(const Settings& q, const OutputSettings& output, std::map<std::string, int>& names,
-                  std::vector<QuantitySettings>& out) {
+void loadQuantity(const Settings& q, const OutputSettings& output,
+                  std::map<std::string, int>& names, std::vector<QuantitySettings>& out) {
   if (!q.isMap()) {
     q.error("expected a mapping with name, file, column and reduce");
     return;
@@ -76,7 +80,7 @@ void loadQuantity(const Settings& q, const OutputSettings& output, std::map<std:
   quantity.column = column.string("");
   if (column.isScalar() && quantity.column.empty()) column.error("must not be empty");
 
-  // "" for a missing or misspelled reduction (reported): keys that depend on it are then not judged.
+  // "" for a missing or misspelled reduction (reported): what applies to it is then unknown.
   const std::string reduce = q.required("reduce").choice(kReductions, "");
   quantity.reduce = enumOf(kReductions, reduce, Reduction::Final);
   const auto onlyFor = [&](const Settings& key, Reduction reduction) {
@@ -89,13 +93,15 @@ void loadQuantity(const Settings& q, const OutputSettings& output, std::map<std:
   if (const Settings from = q.child("from"); from.present()) quantity.from = from.number(0.0);
   const Settings scale = q.child("scale");
   if (scale.present() && !reduce.empty() && quantity.reduce == Reduction::Frequency) {
-    scale.error("does not apply to reduce: frequency (a frequency is in Hz whatever the values' unit)");
+    scale.error(
+        "does not apply to reduce: frequency (a frequency is in Hz whatever the values' unit)");
   } else {
     quantity.scale = scale.number(1.0);
     if (quantity.scale == 0.0) scale.error("must not be 0 (it multiplies every value)");
   }
   const Settings periods = q.child("periods");
-  if (onlyFor(periods, Reduction::Frequency)) quantity.periods = periods.integer(1, Range::atLeast(1));
+  if (onlyFor(periods, Reduction::Frequency))
+    quantity.periods = periods.integer(1, Range::atLeast(1));
   const Settings threshold = q.child("threshold");
   if (onlyFor(threshold, Reduction::Crossing)) {
     quantity.threshold = threshold.number(0.0);
@@ -105,7 +111,8 @@ void loadQuantity(const Settings& q, const OutputSettings& output, std::map<std:
   }
   const Settings direction = q.child("direction");
   if (onlyFor(direction, Reduction::Crossing))
-    quantity.direction = enumOf(kDirections, direction.choice(kDirections, "any"), CrossingDirection::Any);
+    quantity.direction =
+        enumOf(kDirections, direction.choice(kDirections, "any"), CrossingDirection::Any);
 
   const Settings reference = q.child("reference");
   if (reference.present()) {

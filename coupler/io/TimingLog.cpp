@@ -26,8 +26,8 @@ void TimingLog::write(const scheme::WindowReport& r) {
   }
   out_ << r.window + 1 << ',' << r.iterations << ',' << r.wallSeconds;
   for (double s : t.solveSeconds) out_ << ',' << s;
-  out_ << ',' << t.mappingSeconds << ',' << t.accelerationSeconds << ',' << t.convergenceSeconds << ','
-       << t.waitingSeconds << '\n';
+  out_ << ',' << t.mappingSeconds << ',' << t.accelerationSeconds << ',' << t.convergenceSeconds
+       << ',' << t.waitingSeconds << '\n';
   out_.flush();
   if (!out_) throw Error("writing " + path_ + " failed (disk full?)");
 
@@ -48,16 +48,18 @@ std::string TimingLog::split() const {
   std::string out = text;
   const auto part = [&](const std::string& name, double seconds, bool last = false) {
     std::snprintf(text, sizeof text, "%s %.3g s (%.3g s/window, %.0f %%)%s", name.c_str(), seconds,
-                  windows_ > 0 ? seconds / static_cast<double>(windows_) : 0.0, wall_ > 0 ? 100 * seconds / wall_ : 0.0,
-                  last ? "" : ", ");
+                  windows_ > 0 ? seconds / static_cast<double>(windows_) : 0.0,
+                  wall_ > 0 ? 100 * seconds / wall_ : 0.0, last ? "" : ", ");
     out += text;
   };
-  for (std::size_t i = 0; i < participants_.size(); ++i) part(participants_[i] + " solve", totals_.solveSeconds[i]);
+  for (std::size_t i = 0; i < participants_.size(); ++i)
+    part(participants_[i] + " solve", totals_.solveSeconds[i]);
   part("mapping", totals_.mappingSeconds);
   part("acceleration", totals_.accelerationSeconds);
   part("convergence", totals_.convergenceSeconds);
   part("waiting/transfer", totals_.waitingSeconds, true);
-  if (overlapping_) out += " (parallel scheme: the solves overlap, so the shares may add up to more than 100 %)";
+  if (overlapping_)
+    out += " (parallel scheme: the solves overlap, so the shares may add up to more than 100 %)";
   return out;
 }
 

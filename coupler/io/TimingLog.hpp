@@ -54,7 +54,7 @@ public:
 
   /// The totals as a split of the windows' wall time, for the coupler's summary, e.g.
   /// "time split over 10 windows (2.31 s): Fluid solve 1.41 s (0.141 s/window, 61 %), Solid
-  /// solve ..., mapping ..., acceleration ..., convergence ..., waiting/transfer 0.14 s (..., 6 %)".
+  /// solve ..., mapping ..., acceleration ..., convergence ..., waiting/transfer 0.14 s (...)".
   std::string split() const;
 
 private:

@@ -28,15 +28,16 @@ void WindowTimer::solved(const std::string& participant, double seconds) {
 }
 
 void WindowTimer::iterationDone() {
-  timing_.criticalSolveSeconds += overlapping_ ? *std::max_element(iteration_.begin(), iteration_.end())
-                                               : std::accumulate(iteration_.begin(), iteration_.end(), 0.0);
+  timing_.criticalSolveSeconds += overlapping_
+                                      ? *std::max_element(iteration_.begin(), iteration_.end())
+                                      : std::accumulate(iteration_.begin(), iteration_.end(), 0.0);
   std::fill(iteration_.begin(), iteration_.end(), 0.0);
 }
 
 void WindowTimer::finishWindow(WindowReport& report) {
   report.wallSeconds = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double accounted = timing_.mappingSeconds + timing_.accelerationSeconds + timing_.convergenceSeconds +
-                           timing_.criticalSolveSeconds;
+  const double accounted = timing_.mappingSeconds + timing_.accelerationSeconds +
+                           timing_.convergenceSeconds + timing_.criticalSolveSeconds;
   // Below 0 only by measurement noise (clocks of other hosts), or where a parallel scheme maps for
   // one participant while another already solves: nobody waited then.
   timing_.waitingSeconds = std::max(0.0, report.wallSeconds - accounted);

@@ -32,10 +32,9 @@ std::string tooFewPeriods(const Series& s, const Periods& found, long periods) {
   const std::string span = " in t = " + shortNumber(s.time.front()) + " .. " + shortNumber(s.time.back());
   if (found.maximum == found.minimum)
     return "the values are constant (" + shortNumber(found.maximum) + ")" + span + ": no periods";
-  return "needs " + std::to_string(periods + 1) + " upward crossings of the mid-value " +
-         shortNumber(found.level) + " for " + std::to_string(periods) +
-         (periods == 1 ? " period" : " periods") + ", found " + std::to_string(found.crossings.size()) + span +
-         "; run longer or lower from:";
+  return "needs " + std::to_string(periods + 1) + " upward crossings of the mid-value " + shortNumber(found.level) +
+         " for " + std::to_string(periods) + (periods == 1 ? " period" : " periods") + ", found " +
+         std::to_string(found.crossings.size()) + span + "; run longer or lower from:";
 }
 
 } // namespace systole::quantities

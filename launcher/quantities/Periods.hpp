@@ -17,9 +17,9 @@ namespace systole::quantities {
 inline constexpr double kHysteresis = 0.1;
 
 struct Periods {
-  double level = 0.0;             ///< the mid-value crossed
+  double level = 0.0;                  ///< the mid-value crossed
   double minimum = 0.0, maximum = 0.0; ///< of the series
-  std::vector<double> crossings;  ///< upward crossing times, increasing [s]
+  std::vector<double> crossings;       ///< upward crossing times, increasing [s]
 };
 
 /// Precondition: series not empty.

@@ -12,10 +12,10 @@ namespace systole::quantities {
 
 struct QuantityResult {
   std::string name;
-  std::optional<double> value;          ///< in the result's unit (scaled, or s, or Hz)
-  std::optional<double> reference;      ///< as in the scene
-  std::optional<double> relativeError;  ///< |value - reference| / |reference|, with a value and a reference
-  std::optional<double> tolerance;      ///< as in the scene
+  std::optional<double> value;         ///< in the result's unit (scaled, or s, or Hz)
+  std::optional<double> reference;     ///< as in the scene
+  std::optional<double> relativeError; ///< |value - reference| / |reference|, with a value and a reference
+  std::optional<double> tolerance;     ///< as in the scene
   /// false without a value; relativeError <= tolerance with a tolerance; else unset (nothing to judge).
   std::optional<bool> pass;
   std::string note; ///< why there is no value (one line), else empty

@@ -98,7 +98,9 @@ Reduced firstCrossing(const Series& s, double threshold, config::CrossingDirecti
       return Reduced::of(s.time[k - 1] + (threshold - v0) / (v1 - v0) * (s.time[k] - s.time[k - 1]));
   }
   const auto [lo, hi] = std::minmax_element(s.value.begin(), s.value.end());
-  const char* how = direction == CrossingDirection::Up ? " upwards" : direction == CrossingDirection::Down ? " downwards" : "";
+  const char* how = direction == CrossingDirection::Up     ? " upwards"
+                    : direction == CrossingDirection::Down ? " downwards"
+                                                           : "";
   return Reduced::none("never crosses " + shortNumber(threshold) + how + " in t = " + shortNumber(s.time.front()) +
                        " .. " + shortNumber(s.time.back()) + " (values " + shortNumber(*lo) + " .. " +
                        shortNumber(*hi) + ")");

@@ -78,7 +78,8 @@ SeriesRead readSeries(const std::string& path, const std::string& column) {
   std::ifstream in(path);
   if (!in) {
     const int error = errno;
-    return {std::nullopt, "cannot read " + path + ": " + std::strerror(error) + (error == ENOENT ? whatIsThere(path) : "")};
+    return {std::nullopt,
+            "cannot read " + path + ": " + std::strerror(error) + (error == ENOENT ? whatIsThere(path) : "")};
   }
   std::string line;
   if (!std::getline(in, line) || trimmed(line).empty()) return {std::nullopt, path + " is empty (no header line)"};
@@ -94,7 +95,8 @@ SeriesRead readSeries(const std::string& path, const std::string& column) {
     const std::vector<std::string> row = cells(line);
     const std::string where = path + ":" + std::to_string(number) + ": ";
     if (row.size() != header.size())
-      return {std::nullopt, where + std::to_string(row.size()) + " cells, the header has " + std::to_string(header.size())};
+      return {std::nullopt,
+              where + std::to_string(row.size()) + " cells, the header has " + std::to_string(header.size())};
     double values[2] = {};
     for (int i = 0; i < 2; ++i) {
       const std::string& name = i == 0 ? std::string("time") : column;

@@ -49,9 +49,10 @@ TEST_CASE("a run's timing.csv, time split and quantities", "[integration][quanti
 
   // --- the printed split: DummyCpp's solve dominates.
   std::smatch share;
-  REQUIRE(std::regex_search(run.out, share, std::regex("  time split    over 5 windows, [0-9.e+-]+ s: DummyCpp solve ([0-9]+) %, "
-                                                      "DummyC solve [0-9]+ %, mapping [0-9]+ %, acceleration [0-9]+ %, "
-                                                      "convergence [0-9]+ %, waiting/transfer [0-9]+ %\n")));
+  REQUIRE(std::regex_search(run.out, share,
+                            std::regex("  time split    over 5 windows, [0-9.e+-]+ s: DummyCpp solve ([0-9]+) %, "
+                                       "DummyC solve [0-9]+ %, mapping [0-9]+ %, acceleration [0-9]+ %, "
+                                       "convergence [0-9]+ %, waiting/transfer [0-9]+ %\n")));
   CHECK(std::stoi(share[1]) >= 80);
   CHECK_THAT(run.out, Catch::Contains("                  DummyCpp solve  "));
 
@@ -62,7 +63,8 @@ TEST_CASE("a run's timing.csv, time split and quantities", "[integration][quanti
   REQUIRE(table != std::string::npos);
   CHECK(summary < table);
   const CsvTable rows = readCsvRows(out + "/quantities.csv");
-  CHECK(rows.header == std::vector<std::string>{"name", "value", "reference", "relative_error", "tolerance", "pass", "note"});
+  CHECK(rows.header ==
+        std::vector<std::string>{"name", "value", "reference", "relative_error", "tolerance", "pass", "note"});
   REQUIRE(rows.rows.size() == 4);
   CHECK(rows.rows[0][1] == Approx(pressure(0.5) / 2 + 0.5).epsilon(1e-8));
   CHECK(rows.rows[0][5] == 1);

@@ -114,12 +114,15 @@ TEST_CASE("quantities: options that do not apply to the reduction, and their ran
                  "    - {name: h, file: watch-tip.csv, column: c, reduce: final, reference: 0}\n"
                  "    - {name: i, file: watch-tip.csv, column: c, reduce: final, scale: 0, from: soon}\n") ==
         std::vector<std::string>{
-            "q.yaml:13: output.quantities[0].periods: applies only to reduce: frequency (this quantity reduces by mean)",
+            "q.yaml:13: output.quantities[0].periods: applies only to reduce: frequency "
+            "(this quantity reduces by mean)",
             "q.yaml:14: output.quantities[1].periods: must be >= 1, got 0",
             "q.yaml:15: output.quantities[2].scale: does not apply to reduce: frequency (a frequency is in Hz "
             "whatever the values' unit)",
-            "q.yaml:16: output.quantities[3].threshold: applies only to reduce: crossing (this quantity reduces by max)",
-            "q.yaml:16: output.quantities[3].direction: applies only to reduce: crossing (this quantity reduces by max)",
+            "q.yaml:16: output.quantities[3].threshold: applies only to reduce: crossing "
+            "(this quantity reduces by max)",
+            "q.yaml:16: output.quantities[3].direction: applies only to reduce: crossing "
+            "(this quantity reduces by max)",
             "q.yaml:17: output.quantities[4]: missing required key 'threshold' (reduce: crossing finds the first time "
             "the value crosses it)",
             "q.yaml:18: output.quantities[5].tolerance: must be >= 0, got -0.1",

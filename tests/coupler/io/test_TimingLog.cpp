@@ -11,8 +11,9 @@ using namespace systole;
 
 namespace {
 
-scheme::WindowReport report(long window, long iterations, double wall, std::vector<double> solves, double mapping,
-                            double acceleration, double convergence, double waiting) {
+scheme::WindowReport report(long window, long iterations, double wall, std::vector<double> solves,
+                            double mapping, double acceleration, double convergence,
+                            double waiting) {
   scheme::WindowReport r;
   r.window = window;
   r.iterations = iterations;
@@ -36,7 +37,8 @@ std::string text(const std::string& path) {
 } // namespace
 
 TEST_CASE("timing.csv has a row per window and the summary splits the totals", "[io][timing]") {
-  const auto path = (std::filesystem::temp_directory_path() / "systole-timing-log-test.csv").string();
+  const auto path =
+      (std::filesystem::temp_directory_path() / "systole-timing-log-test.csv").string();
   {
     io::TimingLog log(path, false);
     log.write(report(0, 3, 1.0, {0.6, 0.3}, 0.02, 0.01, 0.004, 0.064));
@@ -45,18 +47,21 @@ TEST_CASE("timing.csv has a row per window and the summary splits the totals", "
     CHECK(log.wallSeconds() == 2.5);
     CHECK(log.totals().solveSeconds.at(0) == Approx(1.5));
     CHECK(log.totals().solveSeconds.at(1) == Approx(0.75));
-    CHECK(log.split() == "time split over 2 windows (2.5 s): Fluid solve 1.5 s (0.75 s/window, 60 %), "
-                         "Solid solve 0.75 s (0.375 s/window, 30 %), mapping 0.05 s (0.025 s/window, 2 %), "
-                         "acceleration 0.025 s (0.0125 s/window, 1 %), convergence 0.01 s (0.005 s/window, 0 %), "
-                         "waiting/transfer 0.16 s (0.08 s/window, 6 %)");
+    CHECK(log.split() ==
+          "time split over 2 windows (2.5 s): Fluid solve 1.5 s (0.75 s/window, 60 %), "
+          "Solid solve 0.75 s (0.375 s/window, 30 %), mapping 0.05 s (0.025 s/window, 2 %), "
+          "acceleration 0.025 s (0.0125 s/window, 1 %), convergence 0.01 s (0.005 s/window, 0 %), "
+          "waiting/transfer 0.16 s (0.08 s/window, 6 %)");
   }
-  CHECK(text(path) == "window,iterations,wall_s,solve_Fluid_s,solve_Solid_s,mapping_s,acceleration_s,"
-                      "convergence_s,waiting_s\n"
-                      "1,3,1,0.6,0.3,0.02,0.01,0.004,0.064\n"
-                      "2,5,1.5,0.9,0.45,0.03,0.015,0.006,0.096\n");
+  CHECK(text(path) ==
+        "window,iterations,wall_s,solve_Fluid_s,solve_Solid_s,mapping_s,acceleration_s,"
+        "convergence_s,waiting_s\n"
+        "1,3,1,0.6,0.3,0.02,0.01,0.004,0.064\n"
+        "2,5,1.5,0.9,0.45,0.03,0.015,0.006,0.096\n");
   io::TimingLog parallel(path, true);
   parallel.write(report(0, 2, 1.0, {0.9, 0.8}, 0.0, 0.0, 0.0, 0.1));
-  CHECK_THAT(parallel.split(), Catch::EndsWith("waiting/transfer 0.1 s (0.1 s/window, 10 %) (parallel scheme: the "
-                                               "solves overlap, so the shares may add up to more than 100 %)"));
+  CHECK_THAT(parallel.split(),
+             Catch::EndsWith("waiting/transfer 0.1 s (0.1 s/window, 10 %) (parallel scheme: the "
+                             "solves overlap, so the shares may add up to more than 100 %)"));
   std::filesystem::remove(path);
 }

@@ -16,16 +16,18 @@ using namespace systole;
 
 namespace {
 
-void sleepFor(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
+void sleepFor(double seconds) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
 
 /// Every participant writes half the mean of what it reads plus its window's number (a contraction:
 /// it converges, to another value in every window).
 /// `solve(who, iteration)` is what its Advance reports; `sleep(who, iteration)` how long the
 /// coupler waits for it.
 struct TimedParticipants : scheme::SchemeIo {
-  std::map<std::string, std::string> writes;  ///< participant -> data it writes
+  std::map<std::string, std::string> writes; ///< participant -> data it writes
   std::function<double(const std::string&, long)> solve, sleep;
-  std::map<std::string, long> iteration;      ///< Steps of the current window, per participant
+  std::map<std::string, long> iteration; ///< Steps of the current window, per participant
   std::map<std::string, std::optional<protocol::Advance>> pending;
 
   void sendStep(const std::string& who, const protocol::Step& step) override {
@@ -34,8 +36,11 @@ struct TimedParticipants : scheme::SchemeIo {
     double in = 0;
     for (const auto& b : step.data) in += b.values[0];
     in /= static_cast<double>(std::max<std::size_t>(1, step.data.size()));
-    protocol::Advance a{step.window, {protocol::DataBlock{"M" + who, writes.at(who), 1, {0.5 * in + static_cast<double>(step.window + 1)}}},
-                        solve(who, iteration[who])};
+    protocol::Advance a{
+        step.window,
+        {protocol::DataBlock{
+            "M" + who, writes.at(who), 1, {0.5 * in + static_cast<double>(step.window + 1)}}},
+        solve(who, iteration[who])};
     pending[who] = a;
   }
   protocol::Advance awaitAdvance(const std::string& who) override {
@@ -109,8 +114,9 @@ double coupled(const scheme::WindowTiming& t) {
 
 TEST_CASE("serial-implicit: solves are summed over iterations, the columns add up to the wall time",
           "[scheme][timing]") {
-  Run run(serial("serial-implicit", "  convergence: [{data: CrossSectionLength, relative: 1.0e-6}]\n"
-                                    "  acceleration: {method: aitken, data: [CrossSectionLength]}\n"));
+  Run run(serial("serial-implicit",
+                 "  convergence: [{data: CrossSectionLength, relative: 1.0e-6}]\n"
+                 "  acceleration: {method: aitken, data: [CrossSectionLength]}\n"));
   // The fluid's solver takes 8 ms, the solid's 4 ms; each Advance arrives 2 ms after its solve
   // ended (transfer).
   run.io.solve = [](const std::string& who, long) { return who == "Fluid" ? 0.008 : 0.004; };
@@ -118,7 +124,8 @@ TEST_CASE("serial-implicit: solves are summed over iterations, the columns add u
   run.run();
   REQUIRE(run.reports.windows.size() == 3);
   for (const auto& r : run.reports.windows) {
-    INFO("window " << r.window + 1 << ", " << r.iterations << " iterations, wall " << r.wallSeconds);
+    INFO("window " << r.window + 1 << ", " << r.iterations << " iterations, wall "
+                   << r.wallSeconds);
     const auto& t = r.timing;
     const double n = static_cast<double>(r.iterations);
     CHECK(r.iterations > 1);
@@ -131,8 +138,10 @@ TEST_CASE("serial-implicit: solves are summed over iterations, the columns add u
     CHECK(t.convergenceSeconds > 0);
     CHECK(t.accelerationSeconds > 0);
     // Serial: every part of the window is one of the columns.
-    CHECK(t.solveSeconds[0] + t.solveSeconds[1] + coupled(t) + t.waitingSeconds == Approx(r.wallSeconds).epsilon(1e-12));
-    // The 2 ms of transfer per Advance are waiting; sleeping may take longer than asked, never less.
+    CHECK(t.solveSeconds[0] + t.solveSeconds[1] + coupled(t) + t.waitingSeconds ==
+          Approx(r.wallSeconds).epsilon(1e-12));
+    // The 2 ms of transfer per Advance are waiting; sleeping may take longer than asked, never
+    // less.
     CHECK(t.waitingSeconds >= 2 * 0.002 * n);
     CHECK(r.wallSeconds >= 2 * 0.002 * n + 0.012 * n);
     CHECK(t.waitingSeconds < 2 * 0.002 * n + 0.5); // loose: a loaded machine oversleeps
@@ -151,12 +160,14 @@ TEST_CASE("explicit schemes spend nothing on convergence or acceleration", "[sch
     CHECK(r.timing.accelerationSeconds == 0.0);
     CHECK(r.timing.solveSeconds == std::vector<double>{0.003, 0.003});
     CHECK(r.timing.mappingSeconds > 0);
-    CHECK(r.timing.solveSeconds[0] + r.timing.solveSeconds[1] + coupled(r.timing) + r.timing.waitingSeconds ==
+    CHECK(r.timing.solveSeconds[0] + r.timing.solveSeconds[1] + coupled(r.timing) +
+              r.timing.waitingSeconds ==
           Approx(r.wallSeconds).epsilon(1e-12));
   }
 }
 
-TEST_CASE("parallel-implicit: the critical solve is each iteration's slowest participant", "[scheme][timing]") {
+TEST_CASE("parallel-implicit: the critical solve is each iteration's slowest participant",
+          "[scheme][timing]") {
   Run run(R"(scene: timing3
 time: {window: 0.1, end: 0.2}
 participants:
@@ -185,7 +196,8 @@ coupling:
   run.run();
   REQUIRE(run.reports.windows.size() == 2);
   for (const auto& r : run.reports.windows) {
-    INFO("window " << r.window + 1 << ", " << r.iterations << " iterations, wall " << r.wallSeconds);
+    INFO("window " << r.window + 1 << ", " << r.iterations << " iterations, wall "
+                   << r.wallSeconds);
     const auto& t = r.timing;
     const long n = r.iterations;
     REQUIRE(n >= 3);
@@ -199,7 +211,8 @@ coupling:
     // The solve columns overlap: together (12 ms per iteration) they exceed the wall time (6)...
     CHECK(t.solveSeconds[0] + t.solveSeconds[1] + t.solveSeconds[2] + coupled(t) > r.wallSeconds);
     // ...while the critical solve, the coupler's work and the waiting make it up.
-    CHECK(t.criticalSolveSeconds + coupled(t) + t.waitingSeconds == Approx(r.wallSeconds).epsilon(1e-12));
+    CHECK(t.criticalSolveSeconds + coupled(t) + t.waitingSeconds ==
+          Approx(r.wallSeconds).epsilon(1e-12));
     CHECK(t.waitingSeconds < 0.5);
   }
 }

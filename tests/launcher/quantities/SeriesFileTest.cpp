@@ -21,8 +21,7 @@ TEST_CASE("readSeries takes the time column and the named one", "[quantities][Se
 TEST_CASE("rows that go back in time replace the ones they repeat", "[quantities][SeriesFile]") {
   // A solver logging every coupling iteration: window 2 (t = 0.2) was computed three times.
   TempDir dir;
-  const std::string path =
-      writeFile(dir.file("f.csv"), "time,fx\n0.1,1\n0.2,5\n0.2,6\n0.15,9\n0.2,7\n0.3,8\n");
+  const std::string path = writeFile(dir.file("f.csv"), "time,fx\n0.1,1\n0.2,5\n0.2,6\n0.15,9\n0.2,7\n0.3,8\n");
   const SeriesRead read = readSeries(path, "fx");
   REQUIRE(read.series);
   CHECK(read.series->time == std::vector<double>{0.1, 0.15, 0.2, 0.3});
@@ -36,15 +35,15 @@ TEST_CASE("readSeries names the file, the column and the columns it has", "[quan
         forces + " has no column 'fx2' (it has: time, fx, fy, fz); did you mean 'fx'?");
   CHECK(readSeries(forces, "lift").note == forces + " has no column 'lift' (it has: time, fx, fy, fz)");
   const std::string watch = writeFile(dir.file("watch.csv"), "window,t,Pressure\n1,0.1,3\n");
-  CHECK(readSeries(watch, "Pressure").note ==
-        watch + " has no column 'time' (it has: window, t, Pressure)");
-  CHECK(readSeries(dir.file("missing.csv"), "fx").note ==
-        "cannot read " + dir.file("missing.csv") + ": No such file or directory (" + dir.path().string() +
-            " has forces.csv, watch.csv)");
-  CHECK(readSeries(dir.file("fluid/forces.csv"), "fx").note == "cannot read " + dir.file("fluid/forces.csv") +
-                                                                  ": No such file or directory (there is no directory " +
-                                                                  dir.file("fluid") + ")");
-  CHECK(readSeries(writeFile(dir.file("empty.csv"), ""), "fx").note == dir.file("empty.csv") + " is empty (no header line)");
+  CHECK(readSeries(watch, "Pressure").note == watch + " has no column 'time' (it has: window, t, Pressure)");
+  CHECK(readSeries(dir.file("missing.csv"), "fx").note == "cannot read " + dir.file("missing.csv") +
+                                                              ": No such file or directory (" + dir.path().string() +
+                                                              " has forces.csv, watch.csv)");
+  CHECK(readSeries(dir.file("fluid/forces.csv"), "fx").note ==
+        "cannot read " + dir.file("fluid/forces.csv") + ": No such file or directory (there is no directory " +
+            dir.file("fluid") + ")");
+  CHECK(readSeries(writeFile(dir.file("empty.csv"), ""), "fx").note ==
+        dir.file("empty.csv") + " is empty (no header line)");
   CHECK(readSeries(writeFile(dir.file("header.csv"), "time,fx\n"), "fx").note ==
         dir.file("header.csv") + " has no rows (only its header)");
 }
