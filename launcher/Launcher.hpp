@@ -13,7 +13,8 @@
 namespace systole::launcher {
 
 /// Process exit codes of the launcher (a stop by signal S gives 128 + S: 130, 143).
-enum ExitCode : int { exitOk = 0, exitFailure = 1, exitConfigError = 2 };
+/// exitQuantityFailed: `systole quantities` only.
+enum ExitCode : int { exitOk = 0, exitFailure = 1, exitConfigError = 2, exitQuantityFailed = 3 };
 
 struct LauncherOptions {
   /// Name or path of the coupler, resolved like a `solver:` value.
@@ -47,9 +48,17 @@ public:
 
   /// check(), then the coupled run. Returns exitOk only when every process exited 0; the check's
   /// code when it failed; exitFailure when a process failed or the run was stuck; 128 + signal when
-  /// SIGINT/SIGTERM stopped it. Every child has been reaped when it returns.
+  /// SIGINT/SIGTERM stopped it. Every child has been reaped when it returns. A run that finished
+  /// then computes the scene's output.quantities (as quantities() does; they do not change the
+  /// exit code).
   int run(const std::string& scenePath);
   int run(const config::Scene& scene);
+
+  /// `systole quantities`: the scene's output.quantities computed on `outputDir` (empty: the
+  /// scene's output directory), written to quantities.csv there and printed. Returns exitOk when
+  /// none failed, exitQuantityFailed when one did (outside its tolerance, or not computable),
+  /// exitConfigError for an invalid scene or one without quantities.
+  int quantities(const std::string& scenePath, const std::string& outputDir);
 
 private:
   std::optional<config::Scene> load(const std::string& scenePath);
