@@ -496,6 +496,9 @@ void loadCoupling(const yaml::Settings& coupling, Scene& scene) {
   }
   out.abortOnMaxIterations =
       coupling.child("on-max-iterations").choice({"continue", "abort"}, "continue") == "abort";
+  out.predictor = coupling.child("predictor").choice({"constant", "linear"}, "constant") == "linear"
+                      ? CouplingSettings::Predictor::Linear
+                      : CouplingSettings::Predictor::Constant;
   loadAcceleration(coupling.child("acceleration"), scheme, scene);
   loadDivergence(coupling.child("divergence"), out);
   coupling.finish();

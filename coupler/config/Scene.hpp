@@ -162,6 +162,11 @@ struct CouplingSettings {
   long minIterations = 1;
   /// What to do when a window reaches max-iterations unconverged: warn and go on, or stop.
   bool abortOnMaxIterations = false;
+  /// What readers get at the start of a window (`predictor:`): the last window's converged values
+  /// (constant), or their linear extrapolation from the last two windows (linear: 2 x_n - x_{n-1};
+  /// the first window, with one level only, starts constant). A good prediction lets a smooth
+  /// window converge in fewer iterations; it does not change what counts as converged.
+  enum class Predictor { Constant, Linear } predictor = Predictor::Constant;
   AccelerationSettings acceleration;
   DivergenceSettings divergence;
 };

@@ -24,6 +24,9 @@ struct CouplingData {
   Eigen::VectorXd output;         ///< the writer's latest values
   Eigen::VectorXd previousOutput; ///< the writer's values one iteration earlier
   Eigen::VectorXd sent;           ///< what readers get (after acceleration)
+  /// The converged output of the window before the last (empty until two windows ended): the
+  /// linear predictor's second level.
+  Eigen::VectorXd olderConverged;
 
   /// Sizes the vectors (zeros) once the meshes are known.
   void allocate();

@@ -63,7 +63,14 @@ long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, Impl
     Stopwatch acceleration(timer.accelerationSeconds());
     control->windowDone(converged);
   }
-  for (auto& d : data) d.sent = d.output;
+  const bool linear = scene.coupling.predictor == config::CouplingSettings::Predictor::Linear;
+  for (auto& d : data) {
+    // The next window starts from the converged values (not from a relaxed guess), or from
+    // their extrapolation; `olderConverged` then becomes this window's values.
+    d.sent = d.output;
+    if (linear && d.olderConverged.size() == d.output.size()) d.sent += d.output - d.olderConverged;
+    if (linear) d.olderConverged = d.output;
+  }
   report.window = window;
   report.time = static_cast<double>(window + 1) * scene.time.window;
   report.iterations = iterations;

@@ -27,7 +27,8 @@ inline constexpr long kLoggedUnconverged = 3;
 void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier);
 /// Ends a window the same way in every scheme: unconverged handling, acceleration bookkeeping
 /// (`control` may be null for explicit schemes; timed as acceleration), the next window starting
-/// from the converged values (not from a relaxed guess), the window's timing, and the report.
+/// from the converged values (not from a relaxed guess; coupling.predictor: linear extrapolates
+/// them from the last two windows), the window's timing, and the report.
 /// `unconverged`: windows that did not converge before this one. Returns 1 if this window did not
 /// converge.
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,

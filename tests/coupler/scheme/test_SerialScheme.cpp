@@ -280,3 +280,40 @@ TEST_CASE("parallel-explicit sends everyone the previous window's data", "[schem
   CHECK(f.io.steps["B"][1].data[0].values[0] == Approx(1.1));
   for (const auto& s : f.io.steps["B"]) CHECK_FALSE(s.writeCheckpoint);
 }
+
+TEST_CASE("the linear predictor starts a window from the extrapolated converged values",
+          "[scheme]") {
+  // The fixed point a*(t) is linear in t, so from the third window on the extrapolation of the
+  // last two converged windows is a* itself: the first iteration converges. Constant prediction
+  // (the default) needs the full relaxed iteration in every window. Only B's data is measured:
+  // A's is measured against its previous iteration, which in a window's first iteration is the
+  // last window's value, so with it no window can end after one iteration.
+  const std::string relaxed = "  convergence: [{data: CrossSectionLength, relative: 1.0e-10}]\n"
+                              "  max-iterations: 200\n"
+                              "  acceleration: {method: constant, relaxation: 0.5,"
+                              " data: [CrossSectionLength]}\n";
+  Fixture constant(sceneText("serial-implicit", relaxed));
+  Fixture linear(sceneText("serial-implicit", relaxed + "  predictor: linear\n"));
+  CHECK(constant.run() == 0);
+  CHECK(linear.run() == 0);
+  REQUIRE(linear.recorder.reports.size() == 5);
+  for (std::size_t w = 0; w < 5; ++w) {
+    INFO("window " << w + 1);
+    CHECK(constant.recorder.reports[w].iterations >= 5);
+    // From the third window the prediction is exact up to the last windows' convergence errors
+    // (~ the tolerance), so one iteration, or a second when those errors add up just above it.
+    if (w < 2) CHECK(linear.recorder.reports[w].iterations == constant.recorder.reports[w].iterations);
+    else CHECK(linear.recorder.reports[w].iterations <= 2);
+  }
+  // What A read at the start of window 3 (0-based 2): 2 a*(0.2) - a*(0.1) = a*(0.3).
+  const protocol::Step* third = nullptr;
+  for (const auto& s : linear.io.steps["A"])
+    if (s.action == protocol::StepAction::NewWindow && s.window == 2) third = &s;
+  REQUIRE(third);
+  // (to a few times the tolerance, relative to the values' scale ~1: a* itself is small here)
+  for (double a : third->data[0].values) CHECK(a == Approx(linear.fixedPointArea(0.3)).margin(1e-9));
+  // Both end at the same converged answer.
+  for (int i = 0; i < 3; ++i) CHECK(linear.data[1].output[i] == Approx(constant.data[1].output[i]).epsilon(1e-10));
+  CHECK_THROWS_WITH(config::loadSceneFromString(sceneText("serial-implicit", relaxed + "  predictor: quadratic\n"), "test.yaml"),
+                    Catch::Contains("predictor") && Catch::Contains("linear"));
+}
