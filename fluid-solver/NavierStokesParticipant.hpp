@@ -1,7 +1,8 @@
 #pragma once
 // The navier-stokes and stokes models of systole-fluid: a coupled run through the adapter
-// (Displacement read on the interface vertices, Pressure or Traction written, the full flow and
-// mesh state checkpointed for implicit schemes) and the standalone run with prescribed wall motion.
+// (Displacement read on the interface vertices, Pressure, Traction or Force written, the full
+// flow and mesh state checkpointed for implicit schemes) and the standalone run with prescribed
+// wall motion. Both loops are fluid-solver/ns/FluidRunLoops.hpp; this file reads the scene.
 #include "common/yaml/SceneParticipant.hpp"
 
 #include <string>

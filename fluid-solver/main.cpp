@@ -4,7 +4,7 @@
 //   systole-fluid --standalone FILE [--participant NAME]
 //
 // Models: tube-1d (below), navier-stokes and stokes (fluid-solver/NavierStokesParticipant.hpp:
-// Displacement in, Pressure or Traction out; --standalone runs one with its prescribed wall
+// Displacement in, Pressure, Traction or Force out; --standalone runs one with its prescribed wall
 // motion to the scene's time.end, no coupler).
 //
 // tube-1d: the flow in the 1D elastic-tube benchmark as a coupled participant.

@@ -5,16 +5,18 @@
 #include "common/fem/PetscSession.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "common/fem/XdmfWriter.hpp"
+#include "fluid-solver/ns/ForceWriter.hpp"
 
+#include <algorithm>
 #include <filesystem>
-#include <map>
-#include <set>
 #include <sstream>
 
 namespace systole::fluid::ns {
 
-FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(settings) {
-  FluidMesh mesh = readGmshFile(settings_.meshPath);
+FluidRunner::FluidRunner(const FluidSceneSettings& settings)
+    : FluidRunner(settings, readGmshFile(settings.meshPath)) {}
+
+FluidRunner::FluidRunner(const FluidSceneSettings& settings, FluidMesh mesh) : settings_(settings) {
   // MUMPS is the faster choice on 2D meshes; on 3D ones the field split for Taylor–Hood and ILU
   // for the stabilized element (bench/fluid).
   const bool p1 = settings_.flow.element == FlowElement::StabilizedP1;
@@ -25,15 +27,18 @@ FluidRunner::FluidRunner(const FluidSceneSettings& settings) : settings_(setting
   solver_ = std::make_unique<NavierStokesSolver>(std::move(mesh), settings_.flow);
   const FluidMesh& reference = solver_->mesh();
   motion_ = std::make_unique<MeshMotion>(reference, settings_.motion);
-  const std::string group = !settings_.interfaceGroup.empty() ? settings_.interfaceGroup
-                            : settings_.wallMotion ? settings_.wallMotion->group
-                                                   : std::string();
-  if (!group.empty()) interface_ = reference.boundaryVertices(group);
+  interfaceGroup_ = !settings_.interfaceGroup.empty() ? settings_.interfaceGroup
+                    : settings_.wallMotion           ? settings_.wallMotion->group
+                                                     : std::string();
+  if (!interfaceGroup_.empty()) interface_ = reference.boundaryVertices(interfaceGroup_);
+  ForceWriter::check(settings_.forces, *solver_);
   displacement_ = Eigen::Matrix3Xd::Zero(3, reference.vertexCount());
   boundary_ = displacement_;
   quality_ = measureQuality(reference, reference.points);
 
   // Every rank holds the whole state (NavierStokesSolver.hpp): rank 0 alone writes the output.
+  if (!settings_.forces.empty() && fem::worldRank() == 0)
+    forces_ = std::make_unique<ForceWriter>(settings_.outputDir, settings_.forces);
   if ((settings_.outputEvery > 0 || !settings_.watchPoints.empty()) && fem::worldRank() == 0) {
     std::filesystem::create_directories(settings_.outputDir);
     outputMesh_ = std::make_unique<fem::Mesh>();
@@ -111,37 +116,76 @@ std::vector<double> FluidRunner::interfacePressure() const {
   return p;
 }
 
-std::vector<double> FluidRunner::interfaceTraction() const {
-  // Nodal forces of the residual, (P2) the edge nodes' shared equally by their two vertices, over
-  // the vertex's share of the interface area.
-  const auto& space = solver_->space();
+std::vector<int> FluidRunner::interfaceFacets() const {
+  if (interface_.empty()) return {};
   const auto& mesh = solver_->mesh();
-  const Eigen::Matrix3Xd nodal = solver_->nodalForces();
-  std::map<int, Eigen::Vector3d> force;
-  std::map<int, double> area;
-  for (int v : interface_) force[v] = nodal.col(v), area[v] = 0.0;
-  const Eigen::Matrix3Xd& x = solver_->state().vertices;
-  std::set<int> edgesSeen;
-  const auto& facets = mesh.boundary(settings_.interfaceGroup);
-  const auto& facetNodes = space.facetNodes(settings_.interfaceGroup);
+  const auto& x = mesh.points; // orientation survives any motion that inverts no cell
+  const auto& facets = mesh.boundary(interfaceGroup_);
+  const auto& fluidSide = solver_->fluidSideVertices(interfaceGroup_);
+  auto position = [&](int vertex) {
+    return static_cast<int>(std::lower_bound(interface_.begin(), interface_.end(), vertex) -
+                            interface_.begin());
+  };
+  std::vector<int> result;
   for (std::size_t f = 0; f < facets.size(); ++f) {
-    const auto& facet = facets[f];
+    std::array<int, 3> v = facets[f];
+    const Eigen::Vector3d a = x.col(v[0]), b = x.col(v[1]);
+    const Eigen::Vector3d normal = mesh.dim == 2 ? Eigen::Vector3d(b.y() - a.y(), a.x() - b.x(), 0)
+                                                 : Eigen::Vector3d((b - a).cross(x.col(v[2]) - a));
+    // The fluid lies on the side of the cell's opposite vertex: the normal must point away.
+    if (normal.dot(x.col(fluidSide[f]) - a) > 0) std::swap(v[0], v[1]);
+    for (int k = 0; k < mesh.dim; ++k) result.push_back(position(v[k]));
+  }
+  return result;
+}
+
+std::vector<double> FluidRunner::interfaceForce() const {
+  // Nodal forces of the residual; (P2) each edge node's shared equally by its two vertices.
+  const auto& space = solver_->space();
+  const Eigen::Matrix3Xd nodal = solver_->nodalForces();
+  std::vector<double> force(3 * interface_.size(), 0.0);
+  auto add = [&](int vertex, const Eigen::Vector3d& f) {
+    const auto k = std::lower_bound(interface_.begin(), interface_.end(), vertex) - interface_.begin();
+    for (int c = 0; c < 3; ++c) force[3 * k + c] += f[c];
+  };
+  for (int node : space.groupNodes(interfaceGroup_)) {
+    if (node < space.vertexCount()) {
+      add(node, nodal.col(node));
+    } else {
+      const auto [a, b] = space.edgeVertices(node);
+      add(a, 0.5 * nodal.col(node));
+      add(b, 0.5 * nodal.col(node));
+    }
+  }
+  return force;
+}
+
+std::vector<double> FluidRunner::interfaceTraction() const {
+  // Each vertex's share of the interface measure: 1/d of each facet it bounds, current mesh.
+  const auto& mesh = solver_->mesh();
+  const Eigen::Matrix3Xd& x = solver_->state().vertices;
+  std::vector<double> area(interface_.size(), 0.0);
+  for (const auto& facet : mesh.boundary(interfaceGroup_)) {
     const double measure =
         mesh.dim == 2 ? (x.col(facet[1]) - x.col(facet[0])).norm()
                       : 0.5 * (x.col(facet[1]) - x.col(facet[0])).cross(x.col(facet[2]) - x.col(facet[0])).norm();
-    for (int k = 0; k < mesh.dim; ++k) area[facet[k]] += measure / mesh.dim;
-    for (int e = mesh.dim; e < space.facetNodeCount(); ++e) {
-      const int node = facetNodes[f][e];
-      if (!edgesSeen.insert(node).second) continue;
-      const auto [a, b] = space.edgeVertices(node);
-      force[a] += 0.5 * nodal.col(node);
-      force[b] += 0.5 * nodal.col(node);
-    }
+    for (int k = 0; k < mesh.dim; ++k)
+      area[std::lower_bound(interface_.begin(), interface_.end(), facet[k]) - interface_.begin()] +=
+          measure / mesh.dim;
   }
-  std::vector<double> traction;
-  for (int v : interface_)
-    for (int c = 0; c < 3; ++c) traction.push_back(area[v] > 0 ? force[v][c] / area[v] : 0.0);
+  std::vector<double> traction = interfaceForce();
+  for (std::size_t k = 0; k < interface_.size(); ++k)
+    for (int c = 0; c < 3; ++c) traction[3 * k + c] = area[k] > 0 ? traction[3 * k + c] / area[k] : 0.0;
   return traction;
+}
+
+std::vector<double> FluidRunner::interfaceData() const {
+  switch (settings_.interfaceData) {
+  case InterfaceData::Traction: return interfaceTraction();
+  case InterfaceData::Force: return interfaceForce();
+  case InterfaceData::Pressure: break;
+  }
+  return interfacePressure();
 }
 
 void FluidRunner::restore(const Checkpoint& c) {
@@ -161,6 +205,7 @@ void FluidRunner::writeOutput() {
     }
     watch_->write(state.time, values);
   }
+  if (forces_ && state.step > 0) forces_->write(*solver_); // no residual before the first solve
   if (fields_ && state.step % settings_.outputEvery == 0) {
     std::vector<double> velocity, pressure(state.pressure.data(), state.pressure.data() + n),
         displacement;

@@ -146,9 +146,23 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
   const yaml::Settings interface = settings.child("interface");
   if (interface.present()) {
     result.interfaceGroup = interface.requiredString("group");
-    result.writeTraction = interface.child("write").choice({"pressure", "traction"}, "pressure") ==
-                           "traction";
+    const std::string data =
+        interface.child("write").choice({"pressure", "traction", "force"}, "pressure");
+    result.interfaceData = data == "traction" ? InterfaceData::Traction
+                           : data == "force"  ? InterfaceData::Force
+                                              : InterfaceData::Pressure;
     interface.finish();
+  }
+  const yaml::Settings initial = settings.child("initial");
+  if (initial.present()) {
+    const yaml::Settings velocity = initial.child("velocity");
+    if (velocity.present()) {
+      const auto v = velocity.numbers();
+      if (v.size() != 3) velocity.error("give the uniform initial velocity as [ux, uy, uz] (uz = 0 in 2D)");
+      else flow.initialVelocity = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    flow.initialPressure = initial.number("pressure", 0.0);
+    initial.finish();
   }
   const yaml::Settings wall = settings.child("wall-motion");
   if (wall.present()) {
@@ -176,6 +190,14 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
       const auto v = watch.child(name).numbers();
       if (v.size() != 3) watch.child(name).error("a watch point is [x, y, z]");
       else result.watchPoints[name] = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    const yaml::Settings forces = output.child("forces");
+    for (const auto& name : forces.keys()) {
+      const yaml::Settings groups = forces.child(name);
+      ForceOutput f{name, groups.strings(),
+                    groups.file() + ":" + std::to_string(groups.line()) + ": " + groups.path()};
+      if (!f.groups.empty()) result.forces.push_back(std::move(f));
+      else if (groups.isSequence()) groups.error("list the wall groups to sum, e.g. [cylinder, flag]");
     }
     output.finish();
   }

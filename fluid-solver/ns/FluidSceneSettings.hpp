@@ -22,12 +22,28 @@
 //                time: {type: ramp, duration: 0.1}}         # or sine/table/constant
 //       outlet: {type: windkessel, resistance: 1e7, distal-resistance: 1e8, compliance: 1e-9}
 //       wall:   {type: wall}
+//     initial: {velocity: [0, 0, 0], pressure: 0}            # uniform flow at t = 0 [m/s, Pa]
 //     mesh-motion: {method: harmonic, stiffening: 1.0}       # or laplacian-smoothing, tolerance
 //     interface: {group: wall, write: pressure}              # coupled runs: pressure | traction
+//                                                            # | force (below)
 //     wall-motion: {group: wall, direction: radial, amplitude: 1e-4, period: 1.0}  # standalone
-//     output: {dir: out/fluid, every: 10, watch: {mid: [0, 0, 0.05]}}
+//     output: {dir: out/fluid, every: 10, watch: {mid: [0, 0, 0.05]},
+//              forces: {obstacle: [cylinder, flag], flag: [flag]}}
 //
 // A standalone run (systole-fluid --standalone) ends at the scene's time.end.
+//
+// interface.write, the data the fluid writes on the interface vertices (the fluid's action on
+// the wall), each in its own configuration:
+//   pressure  Pressure [Pa], the vertex value of the P1 pressure (1 per vertex);
+//   traction  Traction [Pa], force per CURRENT (deformed) area: the nodal force over the
+//             vertex's share of the interface length/area at the end of the step (3 per vertex);
+//   force     Force [N; N/m in 2D, per unit depth], nodal forces of the discrete momentum
+//             residual, configuration-independent (3 per vertex); with Taylor–Hood each edge
+//             node's force is split equally between the edge's two vertices, so the interface
+//             vertices' forces sum to the group's force exactly.
+// output.forces: per name, the total force on the union of the listed wall groups, from the same
+// residual, to <dir>/forces-<name>.csv (time,fx,fy,fz [N; N/m in 2D]): one row per step in a
+// standalone run, per completed window in a coupled one (as the watch points), none at t = 0.
 //
 // Boundary types: wall, velocity-inlet, pressure-inlet, traction-free, pressure-outlet,
 // resistance, windkessel, symmetry. Unknown keys are rejected with the nearest known one.
@@ -51,17 +67,33 @@ struct WallMotion {
   Eigen::Vector3d at(const Eigen::Vector3d& x, int dim, double t) const;
 };
 
+enum class InterfaceData { Pressure, Traction, Force };
+/// The coupling data name the fluid writes: "Pressure", "Traction" or "Force".
+inline const char* dataName(InterfaceData data) {
+  return data == InterfaceData::Traction ? "Traction"
+         : data == InterfaceData::Force  ? "Force"
+                                         : "Pressure";
+}
+
+/// One `output.forces` entry: the total force on the union of `groups`.
+struct ForceOutput {
+  std::string name;                ///< file forces-<name>.csv
+  std::vector<std::string> groups; ///< wall groups of the mesh
+  std::string key;                 ///< "<file>:<line>: <dotted key>", for errors found later
+};
+
 struct FluidSceneSettings {
   std::string meshPath; ///< resolved against the scene's directory
   NavierStokesSettings flow;
   MeshMotionSettings motion;
   double timeStep = 1e-3;
   std::string interfaceGroup;
-  bool writeTraction = false;
+  InterfaceData interfaceData = InterfaceData::Pressure;
   std::optional<WallMotion> wallMotion;
   std::string outputDir;
   int outputEvery = 0; ///< 0: no field output
   std::map<std::string, Eigen::Vector3d> watchPoints;
+  std::vector<ForceOutput> forces; ///< groups checked against the mesh by FluidRunner
   bool linearSolverGiven = false; ///< false: FluidRunner picks by the mesh's dimension
 
   /// Reads participants.<name>.settings; `model` is navier-stokes or stokes. Records every

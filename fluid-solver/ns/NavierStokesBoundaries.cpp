@@ -70,15 +70,22 @@ void NavierStokesSolver::addBoundaryTractions(const TimeLevel& level,
 Eigen::Vector3d NavierStokesSolver::groupNormal(const std::string& group) const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   const auto& facets = mesh_.boundary(group);
-  const auto found = facetOpposite_.find(group);
-  if (found == facetOpposite_.end())
-    throw ConfigError("fluid: group '" + group + "' has no boundary condition");
+  const auto& opposite = fluidSideVertices(group);
   for (std::size_t f = 0; f < facets.size(); ++f) {
     double measure = 0.0;
-    const Eigen::Vector3d n = facetNormal(facets[f], state_.vertices, found->second[f], measure);
+    const Eigen::Vector3d n = facetNormal(facets[f], state_.vertices, opposite[f], measure);
     sum += n * measure;
   }
   return sum.normalized();
+}
+
+const std::vector<int>& NavierStokesSolver::fluidSideVertices(const std::string& group) const {
+  mesh_.boundary(group); // an unknown group: the descriptive error naming the mesh's groups
+  const auto found = facetOpposite_.find(group);
+  if (found == facetOpposite_.end())
+    throw ConfigError("fluid: group '" + group + "' has no boundary condition; give it one under "
+                      "boundaries:");
+  return found->second;
 }
 
 Eigen::VectorXd NavierStokesSolver::dirichletValues(const TimeLevel& level) const {

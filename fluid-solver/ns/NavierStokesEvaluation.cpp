@@ -54,13 +54,11 @@ double NavierStokesSolver::flowRate(const std::string& group, const Eigen::Matri
                                     const Eigen::Matrix3Xd& velocity) const {
   const auto& facets = mesh_.boundary(group);
   const auto& facetNodes = space_.facetNodes(group);
-  const auto found = facetOpposite_.find(group);
-  if (found == facetOpposite_.end())
-    throw ConfigError("fluid: group '" + group + "' has no boundary condition");
+  const auto& opposite = fluidSideVertices(group);
   double total = 0.0;
   for (std::size_t f = 0; f < facets.size(); ++f) {
     double measure;
-    const Eigen::Vector3d n = facetNormal(facets[f], vertices, found->second[f], measure);
+    const Eigen::Vector3d n = facetNormal(facets[f], vertices, opposite[f], measure);
     for (int a = 0; a < space_.facetNodeCount(); ++a)
       total += measure * space_.facetShapeIntegral(a) * n.dot(velocity.col(facetNodes[f][a]));
   }

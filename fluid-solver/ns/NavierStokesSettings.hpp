@@ -61,6 +61,10 @@ struct NavierStokesSettings {
   int maxNonlinearIterations = 25;
   double nonlinearTolerance = 1e-10; ///< max-norm update relative to the max-norm state
   LinearSolverSettings linear;
+  /// The flow at t = 0, uniform: both time levels before the first step hold it (the first step
+  /// of BDF2 is BDF1 from it; a semi-implicit step convects with it). z must be 0 in 2D.
+  Eigen::Vector3d initialVelocity = Eigen::Vector3d::Zero(); ///< [m/s]
+  double initialPressure = 0.0;                                ///< [Pa]
 };
 
 } // namespace systole::fluid::ns

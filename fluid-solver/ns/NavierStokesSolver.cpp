@@ -163,13 +163,21 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
         settings_.linear.relativeTolerance);
   }
 
+  if (dim_ == 2 && settings_.initialVelocity.z() != 0.0)
+    throw ConfigError(mesh_.source + ": initial velocity has z = " +
+                      std::to_string(settings_.initialVelocity.z()) + " on a 2D mesh; give "
+                      "initial: {velocity: [ux, uy, 0]}");
   state_.vertices = mesh_.points;
   state_.previousVertices = mesh_.points;
-  state_.velocity = Eigen::Matrix3Xd::Zero(3, nodes);
+  state_.velocity = settings_.initialVelocity.replicate(1, nodes);
   state_.previousVelocity = state_.velocity;
-  state_.pressure = Eigen::VectorXd::Zero(mesh_.vertexCount());
+  state_.pressure = Eigen::VectorXd::Constant(mesh_.vertexCount(), settings_.initialPressure);
   state_.previousPressure = state_.pressure;
+  // Lumped outlets take the previous step's outflow: before the first step, the initial field's.
   state_.outletFlow.assign(settings_.boundaries.size(), 0.0);
+  for (std::size_t b = 0; b < settings_.boundaries.size(); ++b)
+    if (settings_.boundaries[b].isNatural())
+      state_.outletFlow[b] = flowRate(settings_.boundaries[b].group);
   cells_ = CellAssembly::create(settings_.element, space_, *pattern, ownedCells_, blocks_.get());
   state_.windkessel.resize(settings_.boundaries.size());
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b)

@@ -110,6 +110,9 @@ public:
   std::optional<double> pressureAt(const Eigen::Vector3d& point) const;
   /// Outward unit normal, area-weighted over `group` at the current mesh.
   Eigen::Vector3d groupNormal(const std::string& group) const;
+  /// Per facet of `group` (FluidMesh::boundary order), the vertex of its cell opposite it: the
+  /// fluid side, which orients the facet. Throws ConfigError for a group without a condition.
+  const std::vector<int>& fluidSideVertices(const std::string& group) const;
 
 private:
   struct TimeLevel {

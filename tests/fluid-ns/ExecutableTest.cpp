@@ -1,5 +1,6 @@
 // systole-fluid as a process: a standalone navier-stokes run with moving walls (2 steps of the
-// channel scene) exits 0 and writes watch-point rows with finite values and the XDMF field file;
+// channel scene) exits 0 and writes watch-point rows with finite values, the XDMF field file and
+// the output.forces rows;
 // --check validates a coupled participant; a misspelt key exits 2 naming the file, line and key.
 #include <catch2/catch.hpp>
 
@@ -32,7 +33,8 @@ std::string scene(const std::string& dir, const std::string& extraSetting, doubl
     << "      mesh-motion: {method: harmonic}\n"
     << "      wall-motion: {group: top, amplitude: 2.0e-4, period: 0.04}\n"
     << "      interface: {group: top, write: pressure}\n"
-    << "      output: {dir: " << dir << ", every: 1, watch: {mid: [0.05, 0.005, 0]}}\n"
+    << "      output: {dir: " << dir << ", every: 1, watch: {mid: [0.05, 0.005, 0]}, "
+       "forces: {walls: [top, bottom]}}\n"
     << extraSetting;
   const std::string path = dir + "/scene.yaml";
   std::filesystem::create_directories(dir);
@@ -72,6 +74,20 @@ TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and wat
   CHECK(values[1] < 0.3);
   for (double v : values) CHECK(std::isfinite(v));
   CHECK(std::filesystem::exists(dir + "/fluid.xdmf"));
+  // output.forces: one row per step (none at t = 0) of four finite numbers, the force non-zero.
+  std::ifstream forces(dir + "/forces-walls.csv");
+  std::vector<std::string> forceLines;
+  for (std::string line; std::getline(forces, line);) forceLines.push_back(line);
+  REQUIRE(forceLines.size() == 3);
+  CHECK(forceLines.front() == "time,fx,fy,fz");
+  std::istringstream forceRow(forceLines.back());
+  std::vector<double> force;
+  for (std::string cell; std::getline(forceRow, cell, ',');) force.push_back(std::stod(cell));
+  REQUIRE(force.size() == 4);
+  CHECK(force[0] == Approx(0.01));
+  for (double v : force) CHECK(std::isfinite(v));
+  CHECK(std::hypot(force[1], force[2]) > 0.0);
+  CHECK(force[3] == 0.0);
   CHECK(slurp(dir + "/log.txt").find("min Jacobian") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
