@@ -31,13 +31,11 @@ void runCoupled(Coupling& participant, FluidRunner& runner, const std::string& m
   const std::vector<double> coordinates = runner.interfaceCoordinates();
   std::vector<VertexId> ids(coordinates.size() / 3);
   participant.setMeshVertices(mesh, coordinates, ids);
-  // The interface faces, for the coupler's nearest-projection and pressure-to-force. 2D edges
-  // wait for the adapter's setMeshEdges (vertex-id pairs, the same orientation).
-  if (runner.solver().mesh().dim == 3) {
-    std::vector<VertexId> triangles;
-    for (int k : runner.interfaceFacets()) triangles.push_back(ids[k]);
-    participant.setMeshTriangles(mesh, triangles);
-  }
+  // The interface faces, for the coupler's nearest-projection and pressure-to-force, oriented
+  // out of the fluid. 2D edges (vertex-id pairs) wait for the adapter's setMeshEdges.
+  std::vector<VertexId> faces;
+  for (int k : runner.interfaceFacets()) faces.push_back(ids[k]);
+  if (runner.solver().mesh().dim == 3) participant.setMeshTriangles(mesh, faces);
   std::vector<double> displacement(3 * ids.size(), 0.0);
   if (participant.requiresInitialData())
     participant.writeData(mesh, written, ids, runner.interfaceData());

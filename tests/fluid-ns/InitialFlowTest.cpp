@@ -6,8 +6,8 @@
 // INITIAL field, then BDF2 (3 U_n − 4 U_(n−1) + U_(n−2))/(2Δt), whose first use reaches back to
 // U_0 again. So the inlet pressure tells whether the first step started from the initial field
 // with BDF1 and whether BDF2 then took it as its older level; an inlet equal to the initial flow
-// must leave it unchanged (u = U, p = 0) to round-off. Checked with Taylor–Hood + Newton and with
-// P1–P1 + semi-implicit steps (convected by the initial field at the first step).
+// must leave it unchanged (u = U, p = 0) to round-off. Checked with Taylor–Hood + Newton, and
+// Taylor–Hood and P1–P1 with semi-implicit steps (convected by the initial field at the first).
 #include "FlowSetups.hpp"
 #include "SceneSettings.hpp"
 #include "TestMeshes.hpp"
@@ -17,6 +17,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <string>
+#include <utility>
 
 using namespace systole::fluid::ns;
 using Kind = BoundaryCondition::Kind;
@@ -25,12 +27,11 @@ namespace {
 
 constexpr double kLength = 1.0, kHeight = 0.4, kRho = 1.2, kMu = 0.01, kDt = 0.01;
 
-NavierStokesSettings uniformChannel(FlowElement element, const std::vector<double>& inletValues,
-                                    double initial) {
+NavierStokesSettings uniformChannel(FlowElement element, Linearization linearization,
+                                    const std::vector<double>& inletValues, double initial) {
   NavierStokesSettings settings;
   settings.element = element;
-  settings.linearization =
-      element == FlowElement::TaylorHood ? Linearization::Newton : Linearization::SemiImplicit;
+  settings.linearization = linearization;
   settings.scheme = TimeScheme::Bdf2;
   settings.density = kRho;
   settings.viscosity = kMu;
@@ -50,12 +51,18 @@ NavierStokesSettings uniformChannel(FlowElement element, const std::vector<doubl
 
 TEST_CASE("Initial flow: a uniform start stays uniform, and the first steps use it (BDF1, BDF2)") {
   const FluidMesh mesh = test::channel2d(kLength, kHeight, 0.08);
-  for (FlowElement element : {FlowElement::TaylorHood, FlowElement::StabilizedP1}) {
-    const char* name = element == FlowElement::TaylorHood ? "taylor-hood" : "p1p1";
+  const std::vector<std::pair<FlowElement, Linearization>> variants{
+      {FlowElement::TaylorHood, Linearization::Newton},
+      {FlowElement::TaylorHood, Linearization::SemiImplicit},
+      {FlowElement::StabilizedP1, Linearization::SemiImplicit}};
+  for (const auto& [element, linearization] : variants) {
+    const std::string name =
+        std::string(element == FlowElement::TaylorHood ? "taylor-hood" : "p1p1") +
+        (linearization == Linearization::Newton ? " newton" : " semi-implicit");
     INFO(name);
     {
       // The inlet matches the initial field: nothing may change.
-      NavierStokesSolver solver(mesh, uniformChannel(element, {10, 10, 10, 10}, 10.0));
+      NavierStokesSolver solver(mesh, uniformChannel(element, linearization, {10, 10, 10, 10}, 10.0));
       CHECK(solver.state().velocity.row(0).minCoeff() == 10.0);
       CHECK(solver.state().velocity.row(1).cwiseAbs().maxCoeff() == 0.0);
       CHECK(solver.state().pressure.minCoeff() == 7.0);
@@ -65,14 +72,14 @@ TEST_CASE("Initial flow: a uniform start stays uniform, and the first steps use 
       const double du = std::max((u.row(0).array() - 10.0).abs().maxCoeff(),
                                  u.row(1).cwiseAbs().maxCoeff());
       const double p = solver.state().pressure.cwiseAbs().maxCoeff();
-      std::printf("%s, uniform 10 m/s for 3 steps: max |u - U| %.2e m/s, max |p| %.2e Pa\n", name,
-                  du, p);
+      std::printf("%s, uniform 10 m/s for 3 steps: max |u - U| %.2e m/s, max |p| %.2e Pa\n",
+                  name.c_str(), du, p);
       CHECK(du <= 1e-12 * 10.0);
       CHECK(p <= 1e-12 * kRho * 100.0);
     }
     // A start from 10 m/s into an inlet at 10.5, 11.5, 12 m/s.
     const std::vector<double> inlet{10, 10.5, 11.5, 12};
-    NavierStokesSolver solver(mesh, uniformChannel(element, inlet, 10.0));
+    NavierStokesSolver solver(mesh, uniformChannel(element, linearization, inlet, 10.0));
     const std::vector<double> derivative{(inlet[1] - 10.0) / kDt,
                                          (3 * inlet[2] - 4 * inlet[1] + 10.0) / (2 * kDt),
                                          (3 * inlet[3] - 4 * inlet[2] + inlet[1]) / (2 * kDt)};
@@ -84,7 +91,7 @@ TEST_CASE("Initial flow: a uniform start stays uniform, and the first steps use 
       const double expected = kRho * derivative[n] * kLength;
       const double inletPressure = *solver.pressureAt({0.0, 0.2, 0});
       std::printf("%s, step %d: max |u - U(t)| %.2e, inlet pressure %.12g (rho D L = %.12g)\n",
-                  name, n + 1, du, inletPressure, expected);
+                  name.c_str(), n + 1, du, inletPressure, expected);
       CHECK(du <= 1e-12 * inlet[n + 1]);
       for (double x : {0.0, 0.3, 0.7, 1.0})
         CHECK(*solver.pressureAt({x, 0.13, 0}) ==
@@ -109,7 +116,8 @@ TEST_CASE("Initial flow: the scene key initial, and a z velocity on a 2D mesh is
                                        "  boundaries: {top: {type: wall}}\n"
                                        "  initial: {velocty: [10, 0, 0]}\n"),
                     Catch::Contains("velocty"));
-  NavierStokesSettings bad = uniformChannel(FlowElement::TaylorHood, {1, 1}, 1.0);
+  NavierStokesSettings bad =
+      uniformChannel(FlowElement::TaylorHood, Linearization::Newton, {1, 1}, 1.0);
   bad.initialVelocity.z() = 2.0;
   CHECK_THROWS_WITH(NavierStokesSolver(test::channel2d(1, 0.4, 0.2), bad),
                     Catch::Contains("initial velocity has z = 2") && Catch::Contains("2D mesh"));

@@ -7,11 +7,13 @@
 //      fluid cell on the facet, computed here from the mesh alone — and the pieces covering the
 //      group: summed lengths = the channel's length (2D), the cylinder's edges all facing its
 //      centre, the pipe wall's triangles facing radially out with their areas summing to the
-//      group's (3D).
+//      group's (3D); and the coupled loop registers exactly these triangles (3D), through the
+//      coupling's vertex ids.
 #include "SceneSettings.hpp"
+#include "ScriptedCoupling.hpp"
 #include "TestMeshes.hpp"
 
-#include "fluid-solver/ns/FluidRunner.hpp"
+#include "fluid-solver/ns/FluidRunLoops.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -166,4 +168,24 @@ TEST_CASE("Interface facets: 3D triangles face out of the fluid and cover the gr
                            .norm();
   CHECK(area == Approx(groupArea).epsilon(1e-12));
   CHECK(area == Approx(2 * M_PI * 0.1 * 0.4).epsilon(0.02)); // faceted cylinder
+}
+
+TEST_CASE("Interface facets: the coupled loop registers the 3D triangles by vertex id") {
+  const FluidSceneSettings settings = test::readSettings(
+      "  density: 1\n  viscosity: 0.01\n  time-step: 0.01\n"
+      "  boundaries:\n    inlet: {type: velocity-inlet, peak: 0.1}\n"
+      "    wall: {type: wall}\n    outlet: {type: traction-free}\n  interface: {group: wall}\n");
+  FluidRunner runner(settings, test::pipe3d(0.1, 0.3, 0.05));
+  test::ScriptedCoupling coupling;
+  coupling.window = coupling.end = 0.01;
+  coupling.wallY = [](double) { return 0.0; };
+  coupling.firstId = 100;
+  runCoupled(coupling, runner, "Fluid-Wall");
+  const std::vector<int> facets = runner.interfaceFacets();
+  REQUIRE(coupling.triangleCalls == 1);
+  REQUIRE(coupling.triangles.size() == facets.size());
+  REQUIRE(facets.size() == 3 * runner.solver().mesh().boundary("wall").size());
+  for (std::size_t k = 0; k < facets.size(); ++k) CHECK(coupling.triangles[k] == 100 + facets[k]);
+  CHECK(coupling.writtenName == "Pressure");
+  CHECK(coupling.windowData.size() == 1);
 }
