@@ -64,6 +64,13 @@ int main(int argc, char** argv) {
   }
   const char* mesh = "DummyC-Mesh";
   check(p, systole_set_mesh_vertices(p, mesh, n, coords, ids), "set_mesh_vertices");
+  /* Optional connectivity, as in the C++ dummy: the edges between neighbouring vertices. */
+  int edges[2 * N];
+  for (int i = 0; i + 1 < n; ++i) {
+    edges[2 * i] = ids[i];
+    edges[2 * i + 1] = ids[i + 1];
+  }
+  if (n > 1) check(p, systole_set_mesh_edges(p, mesh, n - 1, edges), "set_mesh_edges");
   check(p, systole_initialize(p), "initialize");
 
   double displacement[3 * N], pressure[N];

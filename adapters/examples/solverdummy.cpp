@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
     std::vector<systole::VertexID> ids(n);
     const std::string mesh = "DummyCpp-Mesh";
     p.setMeshVertices(mesh, coords, ids);
+    // Optional connectivity, here that of a 2D solver's interface: the edges between neighbouring
+    // vertices of this rank. Nearest-neighbor mapping does not need them; the coupler's check that
+    // both interfaces meet measures with them, and nearest-projection would project onto them.
+    for (int i = 0; i + 1 < n; ++i) p.setMeshEdge(mesh, ids[i], ids[i + 1]);
     std::vector<double> pressure(n, 0.0), displacement(3 * n), saved(3 * n);
     // 3. Initialize: connects and waits for the coupler.
     p.initialize();

@@ -34,7 +34,7 @@ const char* stateName(State s) {
 
 struct LocalMesh {
   std::vector<double> coordinates;
-  std::vector<std::int32_t> triangles, quads;
+  std::vector<std::int32_t> triangles, quads, edges;
   std::size_t vertices() const { return coordinates.size() / 3; }
 };
 
@@ -125,6 +125,17 @@ public:
                     std::string(meshName) + "' (it has " + std::to_string(m.vertices()) + " vertices)");
   }
 
+  /// setMeshEdges() and setMeshEdge(), `call` naming the one the solver made.
+  void addEdges(std::string_view meshName, std::span<const VertexID> ids, const char* call) {
+    require(State::Defining, call);
+    LocalMesh& m = mesh(meshName, call);
+    if (ids.size() % 2 != 0) // only setMeshEdges() can pass an odd count
+      throw Error("setMeshEdges(" + std::string(meshName) + "): " + std::to_string(ids.size()) +
+                  " ids is not a multiple of 2 (2 ids per edge)");
+    checkIds(m, ids, meshName, call);
+    m.edges.insert(m.edges.end(), ids.begin(), ids.end());
+  }
+
   // --- connection ---------------------------------------------------------------------------
   protocol::Frame awaitFrame() {
     while (true) {
@@ -177,7 +188,7 @@ public:
     connectLock.release(); // the coupler's accept for this job has returned: the next may connect
     implicit_ = welcome.implicit;
     for (const auto& [n, m] : meshes_)
-      channel_->send(protocol::encode(protocol::MeshMessage{n, m.coordinates, m.triangles, m.quads}));
+      channel_->send(protocol::encode(protocol::MeshMessage{n, m.coordinates, m.triangles, m.quads, m.edges}));
     protocol::Initialize init;
     for (const auto& e : scene_.coupling.exchanges)
       if (e.from == name_ && e.initialize) init.data.push_back(block(e.fromMesh, e.data));
@@ -351,6 +362,15 @@ void Participant::setMeshQuads(std::string_view meshName, std::span<const Vertex
                 " ids is not a multiple of 4");
   impl_->checkIds(m, ids, meshName, "setMeshQuads()");
   m.quads.insert(m.quads.end(), ids.begin(), ids.end());
+}
+
+void Participant::setMeshEdges(std::string_view meshName, std::span<const VertexID> ids) {
+  impl_->addEdges(meshName, ids, "setMeshEdges()");
+}
+
+void Participant::setMeshEdge(std::string_view meshName, VertexID first, VertexID second) {
+  const VertexID ids[] = {first, second};
+  impl_->addEdges(meshName, ids, "setMeshEdge()");
 }
 
 bool Participant::requiresInitialData() const {

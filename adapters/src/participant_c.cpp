@@ -66,6 +66,9 @@ int systole_set_mesh_triangles(systole_participant* p, const char* mesh, int cou
 int systole_set_mesh_quads(systole_participant* p, const char* mesh, int count, const int* v) {
   return guarded(p, [&](systole::Participant& s) { s.setMeshQuads(mesh, ids(v, 4 * count)); });
 }
+int systole_set_mesh_edges(systole_participant* p, const char* mesh, int count, const int* v) {
+  return guarded(p, [&](systole::Participant& s) { s.setMeshEdges(mesh, ids(v, 2 * count)); });
+}
 int systole_get_data_dimensions(systole_participant* p, const char* mesh, const char* data,
                                 int* dimensions) {
   return guarded(p, [&](systole::Participant& s) { *dimensions = s.getDataDimensions(mesh, data); });

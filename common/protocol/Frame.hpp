@@ -22,7 +22,8 @@
 namespace systole::protocol {
 
 constexpr std::uint32_t kMagic = 0x53595354;
-constexpr std::uint16_t kProtocolVersion = 1;
+// 2: Mesh carries edges after quads.
+constexpr std::uint16_t kProtocolVersion = 2;
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::size_t kDefaultMaxPayload = 256u << 20; // 256 MiB, scene key coupler.max-frame-mib
 

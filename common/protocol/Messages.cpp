@@ -99,6 +99,7 @@ Frame encode(const MeshMessage& m) {
   w.putArray<double>(m.coordinates);
   w.putArray<std::int32_t>(m.triangles);
   w.putArray<std::int32_t>(m.quads);
+  w.putArray<std::int32_t>(m.edges);
   return frameOf(MessageType::Mesh, w);
 }
 MeshMessage decodeMesh(const Frame& f) {
@@ -108,6 +109,7 @@ MeshMessage decodeMesh(const Frame& f) {
   m.coordinates = r.getArray<double>();
   m.triangles = r.getArray<std::int32_t>();
   m.quads = r.getArray<std::int32_t>();
+  m.edges = r.getArray<std::int32_t>();
   r.expectEnd();
   return m;
 }

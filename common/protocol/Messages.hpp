@@ -36,8 +36,9 @@ struct Refuse {
 struct MeshMessage {
   std::string mesh;
   std::vector<double> coordinates; ///< xyz interleaved
-  std::vector<std::int32_t> triangles;
-  std::vector<std::int32_t> quads;
+  std::vector<std::int32_t> triangles; ///< 3 vertex ids per triangle
+  std::vector<std::int32_t> quads;     ///< 4 vertex ids per quad
+  std::vector<std::int32_t> edges;     ///< 2 vertex ids per edge (2D interfaces), after quads
 };
 
 struct DataBlock {

@@ -223,6 +223,24 @@ void loadMapping(const Settings& e, ExchangeSettings& x) {
   mapping.finish();
 }
 
+// `check-overlap: true | false | {tolerance: F}`.
+void loadOverlapCheck(const Settings& check, ExchangeSettings& out) {
+  if (!check.present()) return;
+  if (check.isMap()) {
+    out.overlapTolerance = check.number("tolerance", out.overlapTolerance, Range::positive());
+    check.finish();
+    return;
+  }
+  const std::string text = check.isScalar() ? check.string("") : "";
+  if (text == "true" || text == "false") {
+    out.checkOverlap = text == "true";
+    return;
+  }
+  check.error("expected false, true or {tolerance: F} (F > 0: how many local mesh sizes the "
+              "reader's mesh may lie off the writer's), got " +
+              (check.isScalar() ? "'" + text + "'" : std::string("a list")));
+}
+
 void loadExchanges(const Settings& exchange, Scene& scene) {
   std::vector<ExchangeSettings>& out = scene.coupling.exchanges;
   std::map<std::pair<std::string, std::string>, int> received; // (data, to) -> line
@@ -251,6 +269,7 @@ void loadExchanges(const Settings& exchange, Scene& scene) {
     x.initialize = e.boolean("initialize", false);
     loadDimension(e, data, x);
     loadMapping(e, x);
+    loadOverlapCheck(e.child("check-overlap"), x);
     if (!x.data.empty()) {
       if (auto [first, inserted] = dimensions.emplace(x.data, x.dimension);
           !inserted && first->second != x.dimension) {

@@ -4,6 +4,7 @@
 #include "coupler/io/IterationLog.hpp"
 #include "coupler/io/WatchPoints.hpp"
 #include "coupler/mapping/MappingFactory.hpp"
+#include "coupler/mesh/InterfaceOverlap.hpp"
 #include "coupler/scheme/CouplingScheme.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
@@ -87,6 +88,9 @@ std::vector<scheme::CouplingData> buildData(const config::Scene& scene, Particip
     d.mapping = mapping::makeMapping(e.mapping, e.mappingSettings);
     if (e.convert == config::DataConversion::PressureToForce)
       d.toForce = std::make_unique<mapping::PressureToForce>(*d.source);
+    if (e.checkOverlap) // before any mapping is computed on meshes that do not meet
+      mesh::checkOverlap(*d.source, *d.target, e.overlapTolerance,
+                         scene.file + ":" + std::to_string(e.line) + ": exchange of " + e.data);
     d.mapping->compute(*d.source, *d.target);
     d.allocate();
     if (e.initialize) {

@@ -243,7 +243,8 @@ void ParticipantHub::assemble(Link& l) {
       const std::size_t count = part.coordinates.size() / 3;
       mesh.coordinates.insert(mesh.coordinates.end(), part.coordinates.begin(), part.coordinates.end());
       // A rank numbers its vertices from 0; in the whole mesh they follow the earlier ranks'.
-      for (auto [from, to] : {std::pair{&part.triangles, &mesh.triangles}, std::pair{&part.quads, &mesh.quads}})
+      for (auto [from, to] : {std::pair{&part.triangles, &mesh.triangles}, std::pair{&part.quads, &mesh.quads},
+                              std::pair{&part.edges, &mesh.edges}})
         for (std::int32_t id : *from) {
           if (id < 0 || static_cast<std::size_t>(id) >= count)
             throw PeerError("mesh '" + name + "': a cell names vertex " + std::to_string(id) +
@@ -254,7 +255,8 @@ void ParticipantHub::assemble(Link& l) {
     mesh.validate();
     log::info("mesh '", mesh.name, "' of '", l.name, "': ", mesh.vertexCount(), " vertices",
               l.ranks.size() > 1 ? " from " + std::to_string(l.ranks.size()) + " ranks" : "", ", ",
-              mesh.triangles.size() / 3, " triangles, ", mesh.quads.size() / 4, " quads");
+              mesh.triangles.size() / 3, " triangles, ", mesh.quads.size() / 4, " quads, ",
+              mesh.edges.size() / 2, " edges");
     meshes_[name] = std::move(mesh);
   }
   // Initial data: the same blocks from every rank, joined in rank order.

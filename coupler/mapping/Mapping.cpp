@@ -27,11 +27,11 @@ double total(std::span<const double> values, std::size_t d, std::size_t c,
 }
 
 void requireFaces(const mesh::Mesh& mesh) {
-  if (!mesh.triangles.empty() || !mesh.quads.empty()) return;
+  if (mesh.hasFaces()) return;
   throw DataError("mesh " + mesh.name +
                   (mesh.owner.empty() ? "" : " of participant " + mesh.owner) +
                   " has no faces, but constraint scaled-consistent integrates over the surface; "
-                  "send its triangles or quads, or use constraint: consistent");
+                  "send its edges (2D), triangles or quads, or use constraint: consistent");
 }
 
 } // namespace

@@ -12,7 +12,8 @@
 //   (sum of source - sum of target, per component) back with fixed weights a = W^T 1 / sum(W^T 1),
 //   the target image of a uniform source field: a linear map, and totals agree to rounding.
 // - scaled-consistent: consistent, then each component is scaled so that its surface integral
-//   (lumped vertex areas) on the target equals that on the source. Needs faces on both meshes.
+//   (lumped vertex areas) on the target equals that on the source. Needs faces on both meshes
+//   (edges count: in 2D the integral is per unit depth, see mesh/VertexAreas.hpp).
 //
 // Lifecycle: compute(source, target) once the meshes are known (again after a mesh changes), then
 // map() any number of times, from any number of threads. A mapping keeps no reference to the

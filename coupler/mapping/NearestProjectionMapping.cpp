@@ -11,14 +11,14 @@ namespace systole::mapping {
 std::string NearestProjectionMapping::name() const { return "nearest-projection"; }
 
 void NearestProjectionMapping::computeImpl(const mesh::Mesh& from, const mesh::Mesh& to) {
-  if (from.triangles.empty() && from.quads.empty()) {
+  if (!from.hasFaces()) {
     const bool conservative = constraint() == config::MappingConstraint::Conservative;
     throw DataError("mesh " + from.name +
                     (from.owner.empty() ? "" : " of participant " + from.owner) +
                     " has no faces, but nearest-projection projects " +
                     (conservative ? "the source vertices onto the target's faces (conservative)"
                                   : "the target vertices onto the source's faces") +
-                    "; send its triangles or quads, or use nearest-neighbor");
+                    "; send its edges (2D), triangles or quads, or use nearest-neighbor");
   }
   const mesh::FaceIndex index(from);
   rows_ = mesh::LargeArray<Row>(to.vertexCount());

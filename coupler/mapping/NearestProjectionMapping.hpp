@@ -1,11 +1,11 @@
 #pragma once
 // Nearest-projection mapping (seed section 2.4, eq. 2-3): each `to` vertex is projected onto the
 // nearest face of the `from` mesh and takes the blend of that face's vertex values at the
-// projection (linear on triangles, bilinear on quads); where the projection falls outside every
-// face, the nearest edge (linear along it) or the nearest vertex is used instead. Exact for
-// constant and, on triangles and parallelogram quads, linear fields; second order otherwise.
-// Needs faces on the `from` mesh: the source for consistent mappings, the target for
-// conservative ones. Cost: compute O((n_from + n_to) log n_from), map O(n_to) (<= 4 weights per
+// projection (linear on triangles and on the edges of a 2D interface, bilinear on quads); where
+// the projection falls outside every face, the nearest edge (linear along it) or the nearest
+// vertex is used instead. Exact for constant and, on edges, triangles and parallelogram quads,
+// linear fields; second order otherwise. Needs faces (edges count) on the `from` mesh: the source
+// for consistent mappings, the target for conservative ones. Cost: compute O((n_from + n_to) log n_from), map O(n_to) (<= 4 weights per
 // vertex).
 #include "coupler/mesh/LargeArray.hpp"
 #include "coupler/mapping/Mapping.hpp"

@@ -7,11 +7,11 @@ namespace systole::mapping {
 
 PressureToForce::PressureToForce(const mesh::Mesh& mesh) : meshName_(mesh.name) {
   mesh.validate();
-  if (mesh.triangles.empty() && mesh.quads.empty())
+  if (!mesh.hasFaces())
     throw DataError("mesh " + mesh.name +
                     (mesh.owner.empty() ? "" : " of participant " + mesh.owner) +
                     " has no faces, but convert: pressure-to-force needs face areas; send its "
-                    "triangles or quads");
+                    "edges (2D), triangles or quads");
   areaVectors_ = mesh::vertexAreaVectors(mesh);
 }
 

@@ -27,6 +27,7 @@ struct FaceIndex::Tree {
   const Mesh& mesh;
   const std::vector<std::int32_t>& triangles = mesh.triangles;
   const std::vector<std::int32_t>& quads = mesh.quads;
+  const std::vector<std::int32_t>& edges = mesh.edges;
   // Nodes from an arena (TreeArena.hpp), freed with the tree.
   using RTree = bgi::rtree<Entry, bgi::rstar<16>, bgi::indexable<Entry>, bgi::equal_to<Entry>,
                            TreeAllocator<Entry>>;
@@ -37,11 +38,20 @@ struct FaceIndex::Tree {
   // aroundStart[v + 1]). For the walk from a hint towards the nearest face.
   LargeArray<std::uint32_t> aroundStart, aroundFace;
 
-  std::size_t faceCount() const { return triangles.size() / 3 + quads.size() / 4; }
+  std::size_t faceCount() const { return triangles.size() / 3 + quads.size() / 4 + edges.size() / 2; }
+  // Numbering of FaceIndex.hpp: triangles, quads, edges.
   const std::int32_t* corners(std::size_t face, int& count) const {
-    const std::size_t t = triangles.size() / 3;
-    count = face < t ? 3 : 4;
-    return face < t ? &triangles[3 * face] : &quads[4 * (face - t)];
+    const std::size_t t = triangles.size() / 3, q = quads.size() / 4;
+    if (face < t) {
+      count = 3;
+      return &triangles[3 * face];
+    }
+    if (face < t + q) {
+      count = 4;
+      return &quads[4 * (face - t)];
+    }
+    count = 2;
+    return &edges[2 * (face - t - q)];
   }
   const double* vertex(std::int32_t id) const { return mesh.vertex(static_cast<std::size_t>(id)); }
 
@@ -67,6 +77,7 @@ struct FaceIndex::Tree {
     std::fill(aroundStart.data(), aroundStart.data() + n + 1, 0u);
     for (std::int32_t v : triangles) ++aroundStart[static_cast<std::size_t>(v) + 1];
     for (std::int32_t v : quads) ++aroundStart[static_cast<std::size_t>(v) + 1];
+    for (std::int32_t v : edges) ++aroundStart[static_cast<std::size_t>(v) + 1];
     for (std::size_t v = 0; v < n; ++v) aroundStart[v + 1] += aroundStart[v];
     aroundFace = LargeArray<std::uint32_t>(aroundStart[n]);
     LargeArray<std::uint32_t> fill(n);
@@ -110,9 +121,10 @@ struct FaceIndex::Tree {
     int count = 0;
     const std::int32_t* ids = corners(face, count);
     const FaceProjection f =
-        count == 3 ? projectOntoTriangle(p, vertex(ids[0]), vertex(ids[1]), vertex(ids[2]))
-                   : projectOntoQuad(p, vertex(ids[0]), vertex(ids[1]), vertex(ids[2]),
-                                     vertex(ids[3]));
+        count == 2   ? projectOntoSegment(p, vertex(ids[0]), vertex(ids[1]))
+        : count == 3 ? projectOntoTriangle(p, vertex(ids[0]), vertex(ids[1]), vertex(ids[2]))
+                     : projectOntoQuad(p, vertex(ids[0]), vertex(ids[1]), vertex(ids[2]),
+                                       vertex(ids[3]));
     Closest c;
     c.kind = f.kind;
     c.count = f.count;
@@ -131,7 +143,7 @@ struct FaceIndex::Tree {
 FaceIndex::FaceIndex(const Mesh& mesh) : tree_(std::make_unique<Tree>(mesh)) {
   Tree& t = *tree_;
   if (t.faceCount() == 0)
-    throw DataError("mesh " + mesh.name + ": has no faces (triangles or quads) to project onto");
+    throw DataError("mesh " + mesh.name + ": has no faces (edges, triangles or quads) to project onto");
   // Entries and the packing algorithm's scratch in a second arena, freed after the build.
   const auto scratch = std::make_shared<TreeArena>();
   std::vector<Entry, TreeAllocator<Entry>> entries{TreeAllocator<Entry>(scratch)};
@@ -150,6 +162,13 @@ FaceIndex::FaceIndex(FaceIndex&&) noexcept = default;
 FaceIndex& FaceIndex::operator=(FaceIndex&&) noexcept = default;
 
 std::size_t FaceIndex::faceCount() const { return tree_->faceCount(); }
+
+std::span<const std::int32_t> FaceIndex::corners(std::size_t face) const {
+  assert(face < faceCount());
+  int count = 0;
+  const std::int32_t* ids = tree_->corners(face, count);
+  return {ids, static_cast<std::size_t>(count)};
+}
 
 FaceIndex::Closest FaceIndex::closest(const double* xyz, std::size_t hint) const {
   const Tree& t = *tree_;

@@ -1,7 +1,11 @@
 #pragma once
-// Nearest-face queries on one mesh's triangles and quads, backed by a Boost.Geometry R-tree of
-// face bounding boxes (pimpl, like VertexIndex). The answer is exact: the face whose nearest point
-// is nearest to the query, with seed eq. 2/3 weights there (see FaceProjection.hpp).
+// Nearest-face queries on one mesh's triangles, quads and edges (the segments of a 2D interface
+// are its faces), backed by a Boost.Geometry R-tree of face bounding boxes (pimpl, like
+// VertexIndex). The answer is exact: the face whose nearest point is nearest to the query, with
+// seed eq. 2/3 weights there, linear ones on a segment (see FaceProjection.hpp).
+//
+// Face numbering, in every answer and argument: triangles are faces 0 .. T-1, quads T .. T+Q-1,
+// edges T+Q .. T+Q+E-1, each list in mesh order.
 //
 // Ownership: the index borrows the mesh (positions and faces are read at every query): the mesh
 // must outlive the index and not change while it is used. Mappings build one in compute() only.
@@ -11,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace systole::mesh {
@@ -25,20 +30,24 @@ public:
     int count = 0;                      ///< vertices used (first `count` entries below)
     std::array<std::int32_t, 4> vertices{}; ///< mesh vertex ids
     std::array<double, 4> weights{};        ///< sum to 1
-    std::size_t face = 0; ///< triangles are faces 0 .. T-1, quads T .. T+Q-1
+    std::size_t face = 0; ///< face id (numbering above)
     double lambda = 0, mu = 0; ///< Face only: parametric position on that face
     double distance = 0;       ///< [m]
   };
 
   /// Builds the index in one bulk (packing) pass, O(F log F) for F faces.
   /// Preconditions: mesh.validate() passed. Throws systole::DataError naming the mesh if it has
-  /// no face.
+  /// no face (no triangle, quad or edge).
   explicit FaceIndex(const Mesh& mesh);
   ~FaceIndex();
   FaceIndex(FaceIndex&&) noexcept;
   FaceIndex& operator=(FaceIndex&&) noexcept;
 
   std::size_t faceCount() const;
+
+  /// The vertex ids of face `face` (2, 3 or 4, in face order). Precondition: face < faceCount().
+  /// The span is valid as long as the mesh's face lists are not changed.
+  std::span<const std::int32_t> corners(std::size_t face) const;
 
   /// No hint for closest().
   static constexpr std::size_t kNoHint = static_cast<std::size_t>(-1);

@@ -46,6 +46,18 @@ constexpr double kInside = 1e-12;
 
 } // namespace
 
+FaceProjection projectOntoSegment(const double* pp, const double* pa, const double* pb) {
+  const V p = at(pp), a = at(pa), b = at(pb), ab = b - a;
+  const double squared = dot(ab, ab);
+  if (!(squared > 0)) return vertex(0, p, a);
+  FaceProjection r = segment(p, a, b, 0, 1);
+  if (r.kind == ProjectionKind::Edge) { // the segment is the face itself
+    r.kind = ProjectionKind::Face;
+    r.lambda = r.weights[1];
+  }
+  return r;
+}
+
 // Region tests of the closest-point-on-triangle algorithm (Ericson, Real-Time Collision
 // Detection, 5.1.5): vertex regions, then edge regions, then the face, from dot products only.
 FaceProjection projectOntoTriangle(const double* pp, const double* pa, const double* pb,

@@ -17,6 +17,10 @@ namespace {
 // participant can send are many orders larger, so this only catches faces that are flat by design
 // or by a bug (collinear vertices).
 constexpr double kZeroAreaTolerance = 1e-12;
+// Relative to the bounding-box diagonal. Exactly coincident vertices are rejected before, so an
+// edge this short joins two vertices that differ by rounding (~1e-16 of their coordinates): a
+// collapsed edge, not a fine mesh (10^12 edges would be needed to make real ones this short).
+constexpr double kZeroLengthTolerance = 1e-12;
 
 using Vec3 = std::array<double, 3>;
 
@@ -86,7 +90,7 @@ void checkIds(const Mesh& mesh, const std::vector<std::int32_t>& list, int corne
         if (list[f * corners + other] == id) {
           std::ostringstream out;
           out << kind << ' ' << f << " repeats vertex " << id << " (" << idsOf(list, f, corners)
-              << "); a face needs distinct vertices";
+              << "); " << (corners == 2 ? "an edge needs two" : "a face needs") << " distinct vertices";
           fail(mesh, out.str());
         }
       }
@@ -113,6 +117,18 @@ void checkAreas(const Mesh& mesh, const std::vector<std::int32_t>& list, int cor
       std::ostringstream out;
       out << kind << ' ' << f << " has zero area (" << idsOf(list, f, corners)
           << "); its vertices are collinear or collapsed";
+      fail(mesh, out.str());
+    }
+  }
+}
+
+void checkLengths(const Mesh& mesh, double minimumLength) {
+  for (std::size_t e = 0; e < mesh.edges.size() / 2; ++e) {
+    const double length = norm(minus(point(mesh, mesh.edges[2 * e + 1]), point(mesh, mesh.edges[2 * e])));
+    if (!(length > minimumLength)) {
+      std::ostringstream out;
+      out << "edge " << e << " has zero length (" << idsOf(mesh.edges, e, 2)
+          << "); its vertices are collapsed";
       fail(mesh, out.str());
     }
   }
@@ -156,6 +172,8 @@ void checkDuplicates(const Mesh& mesh) {
 
 std::size_t Mesh::vertexCount() const { return coordinates.size() / 3; }
 
+bool Mesh::hasFaces() const { return !triangles.empty() || !quads.empty() || !edges.empty(); }
+
 const double* Mesh::vertex(std::size_t i) const {
   assert(i < vertexCount());
   return coordinates.data() + 3 * i;
@@ -179,11 +197,13 @@ void Mesh::validate() const {
   checkDuplicates(*this);
   checkIds(*this, triangles, 3, "triangle");
   checkIds(*this, quads, 4, "quad");
-  if (triangles.empty() && quads.empty()) return;
+  checkIds(*this, edges, 2, "edge");
+  if (!hasFaces()) return;
   const double diagonal = boundingBoxDiagonal(*this);
   const double minimumArea = kZeroAreaTolerance * diagonal * diagonal;
   checkAreas(*this, triangles, 3, "triangle", minimumArea);
   checkAreas(*this, quads, 4, "quad", minimumArea);
+  checkLengths(*this, kZeroLengthTolerance * diagonal);
 }
 
 } // namespace systole::mesh

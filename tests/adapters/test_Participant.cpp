@@ -87,6 +87,42 @@ TEST_CASE("buffer sizes and values are checked with the expected size in the mes
                     Catch::Contains("non-finite value") && Catch::Contains("vertex 1"));
 }
 
+TEST_CASE("edges are checked like triangles: call order, pairs, ids on the mesh", "[adapter]") {
+  Participant p("Fluid", writeScene());
+  std::vector<VertexID> ids(3);
+  CHECK_THROWS_WITH(p.setMeshEdge("Fluid-Nodes", 0, 1),
+                    "setMeshEdge(): vertex id 0 is not on mesh 'Fluid-Nodes' (it has 0 vertices)");
+  p.setMeshVertices("Fluid-Nodes", coords, ids);
+  CHECK_NOTHROW(p.setMeshEdges("Fluid-Nodes", std::vector<VertexID>{0, 1, 1, 2}));
+  CHECK_NOTHROW(p.setMeshEdge("Fluid-Nodes", 2, 0));
+  CHECK_THROWS_WITH(p.setMeshEdges("Fluid-Nodes", std::vector<VertexID>{0, 1, 2}),
+                    "setMeshEdges(Fluid-Nodes): 3 ids is not a multiple of 2 (2 ids per edge)");
+  CHECK_THROWS_WITH(p.setMeshEdges("Fluid-Nodes", std::vector<VertexID>{0, 3}),
+                    "setMeshEdges(): vertex id 3 is not on mesh 'Fluid-Nodes' (it has 3 vertices)");
+  CHECK_THROWS_WITH(p.setMeshEdge("Fluid-Nodes", -1, 2),
+                    "setMeshEdge(): vertex id -1 is not on mesh 'Fluid-Nodes' (it has 3 vertices)");
+  CHECK_THROWS_WITH(p.setMeshEdge("Solid-Nodes", 0, 1),
+                    Catch::Contains("setMeshEdge(): participant 'Fluid' has no mesh 'Solid-Nodes'"));
+  p.finalize(); // never coupled: ends the definition phase without a coupler
+  CHECK_THROWS_WITH(p.setMeshEdges("Fluid-Nodes", std::vector<VertexID>{0, 1}),
+                    "setMeshEdges() called after finalize(); it is only valid before initialize()");
+  CHECK_THROWS_WITH(p.setMeshEdge("Fluid-Nodes", 0, 1),
+                    "setMeshEdge() called after finalize(); it is only valid before initialize()");
+
+  systole_participant* c = systole_create("Fluid", writeScene().c_str(), 0, 1);
+  REQUIRE(c);
+  int cids[3];
+  REQUIRE(systole_set_mesh_vertices(c, "Fluid-Nodes", 3, coords.data(), cids) == 0);
+  const int pairs[] = {0, 1, 1, 2, 2, 7};
+  CHECK(systole_set_mesh_edges(c, "Fluid-Nodes", 2, pairs) == 0);
+  CHECK(std::string(systole_last_error(c)).empty());
+  CHECK(systole_set_mesh_edges(c, "Fluid-Nodes", 3, pairs) == -1); // the third edge names vertex 7
+  CHECK_THAT(systole_last_error(c), Catch::Equals("setMeshEdges(): vertex id 7 is not on mesh "
+                                                  "'Fluid-Nodes' (it has 3 vertices)"));
+  CHECK(systole_set_mesh_edges(c, "Fluid-Nodes", 0, pairs) == 0); // none: nothing to add
+  systole_destroy(c);
+}
+
 TEST_CASE("call order is enforced with readable errors", "[adapter]") {
   Participant p("Solid", writeScene());
   std::vector<VertexID> ids(3);

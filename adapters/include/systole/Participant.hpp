@@ -66,6 +66,17 @@ public:
   /// Triangles as vertex-id triples (size a multiple of 3); quads as quadruples.
   void setMeshTriangles(std::string_view mesh, std::span<const VertexID> ids);
   void setMeshQuads(std::string_view mesh, std::span<const VertexID> ids);
+  /// Edges, the connectivity of a 2D interface (a polyline in the z = 0 plane), as vertex-id
+  /// pairs: a0 b0 a1 b1 ... (size a multiple of 2). They make nearest-projection,
+  /// scaled-consistent and convert: pressure-to-force usable in 2D. For pressure-to-force, orient
+  /// each edge a -> b with the fluid on its left (z up): its normal (b - a) x e_z then points
+  /// from the fluid into the wall (see coupler/mapping/PressureToForce.hpp).
+  /// Preconditions (each checked, systole::Error naming the call and the mesh): before
+  /// initialize(); ids returned by setMeshVertices for this mesh. The coupler rejects an edge with
+  /// two equal ids or zero length when the run starts.
+  void setMeshEdges(std::string_view mesh, std::span<const VertexID> ids);
+  /// Adds one edge first -> second (same checks as setMeshEdges).
+  void setMeshEdge(std::string_view mesh, VertexID first, VertexID second);
 
   // --- steering -----------------------------------------------------------------------------
   /// True before initialize() when this participant writes data marked `initialize: true`.

@@ -24,6 +24,8 @@ int systole_set_mesh_vertices(systole_participant* p, const char* mesh, int coun
                               const double* coordinates, int* ids);
 int systole_set_mesh_triangles(systole_participant* p, const char* mesh, int count, const int* ids);
 int systole_set_mesh_quads(systole_participant* p, const char* mesh, int count, const int* ids);
+/* count edges of a 2D interface; ids holds 2 x count vertex ids (a0 b0 a1 b1 ...). */
+int systole_set_mesh_edges(systole_participant* p, const char* mesh, int count, const int* ids);
 int systole_get_data_dimensions(systole_participant* p, const char* mesh, const char* data,
                                 int* dimensions);
 /* *result = 1 when the scene has this participant write data on mesh, else 0. */

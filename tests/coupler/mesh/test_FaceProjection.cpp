@@ -121,3 +121,50 @@ TEST_CASE("quad: outside, the nearest edge, then the nearest vertex", "[mesh][pr
   CHECK(o.kind == ProjectionKind::Face);
   CHECK(blend(o, phi) == Approx(2.0));
 }
+
+TEST_CASE("segment: inside, beyond each end, on it, degenerate", "[mesh][projection]") {
+  const double a[] = {1, 1, 0}, b[] = {5, 4, 0}; // length 5, direction (0.8, 0.6, 0)
+  const double phi[] = {2, -3};
+  // a + 0.25 (b - a) = (2, 1.75, 0), stepped 0.5 along the normal (0.6, -0.8, 0) and 0.2 in z.
+  const double p[] = {2 + 0.3, 1.75 - 0.4, 0.2};
+  const FaceProjection f = projectOntoSegment(p, a, b);
+  CHECK(f.kind == ProjectionKind::Face);
+  CHECK(f.count == 2);
+  CHECK(f.corners[0] == 0);
+  CHECK(f.corners[1] == 1);
+  CHECK(f.lambda == Approx(0.25));
+  CHECK(f.weights[0] == Approx(0.75));
+  CHECK(f.weights[1] == Approx(0.25));
+  CHECK(f.distance == Approx(std::sqrt(0.25 + 0.04)));
+  CHECK(blend(f, phi) == Approx(0.75 * 2 + 0.25 * -3));
+
+  // Beyond a (t = -0.1 along the line, 1 off it): a itself, weight 1.
+  const double beforeA[] = {1 - 0.4 + 0.6, 1 - 0.3 - 0.8, 0};
+  const FaceProjection va = projectOntoSegment(beforeA, a, b);
+  CHECK(va.kind == ProjectionKind::Vertex);
+  CHECK(va.count == 1);
+  CHECK(va.corners[0] == 0);
+  CHECK(va.weights[0] == 1.0);
+  CHECK(va.distance == Approx(std::sqrt(0.25 + 1.0)));
+  // Beyond b, on the line's extension.
+  const double afterB[] = {5 + 0.8 * 2, 4 + 0.6 * 2, 0};
+  const FaceProjection vb = projectOntoSegment(afterB, a, b);
+  CHECK(vb.kind == ProjectionKind::Vertex);
+  CHECK(vb.corners[0] == 1);
+  CHECK(vb.distance == Approx(2.0));
+  CHECK(blend(vb, phi) == -3.0);
+  // Exactly at an end: the vertex (the neighbouring edge may be as near).
+  CHECK(projectOntoSegment(b, a, b).kind == ProjectionKind::Vertex);
+  CHECK(projectOntoSegment(b, a, b).distance == 0.0);
+  // On the segment: distance 0, weights of the position.
+  const double mid[] = {3, 2.5, 0};
+  const FaceProjection m = projectOntoSegment(mid, a, b);
+  CHECK(m.kind == ProjectionKind::Face);
+  CHECK(m.distance == Approx(0).margin(1e-15));
+  CHECK(m.weights[0] == Approx(0.5));
+  // Degenerate: a zero-length segment gives its first corner, never NaN weights.
+  const FaceProjection z = projectOntoSegment(p, a, a);
+  CHECK(z.kind == ProjectionKind::Vertex);
+  CHECK(z.corners[0] == 0);
+  CHECK(z.distance == Approx(std::sqrt(1.3 * 1.3 + 0.35 * 0.35 + 0.04)));
+}

@@ -169,3 +169,33 @@ TEST_CASE("Mesh: duplicate check scales to large meshes", "[mesh]") {
   CHECK_THAT(problem(mesh),
              Contains("vertices " + std::to_string(17 * n + 42) + " and " + std::to_string(n * n)));
 }
+
+TEST_CASE("Mesh: edges are checked like faces, with the exact message", "[mesh]") {
+  Mesh mesh = square();
+  mesh.edges = {0, 1, 1, 2, 2, 3, 3, 0};
+  CHECK(mesh.hasFaces());
+  CHECK_NOTHROW(mesh.validate());
+
+  mesh.edges = {0, 1, 1};
+  CHECK(problem(mesh) == "mesh Solid-Nodes of participant Solid: the edge list has 3 vertex ids, "
+                         "not a multiple of 2 (2 ids per edge)");
+  mesh.edges = {0, 1, 1, 4};
+  CHECK(problem(mesh) == "mesh Solid-Nodes of participant Solid: edge 1 refers to vertex 4, but "
+                         "the mesh has 4 vertices (ids 0..3)");
+  mesh.edges = {0, 1, 2, 2};
+  CHECK(problem(mesh) == "mesh Solid-Nodes of participant Solid: edge 1 repeats vertex 2 (ids 2, "
+                         "2); an edge needs two distinct vertices");
+  // Two vertices 1e-13 apart on a unit mesh: distinct, but no edge can join them.
+  mesh = square();
+  mesh.coordinates.insert(mesh.coordinates.end(), {1, 1e-13, 0}); // vertex 4, next to vertex 1
+  mesh.edges = {0, 1, 1, 4};
+  CHECK(problem(mesh) == "mesh Solid-Nodes of participant Solid: edge 1 has zero length (ids 1, "
+                         "4); its vertices are collapsed");
+  // Short edges of a fine polyline are real edges: 10^5 segments of a unit line.
+  Mesh fine;
+  fine.name = "Fluid-Wall";
+  for (int i = 0; i <= 100000; ++i) fine.coordinates.insert(fine.coordinates.end(), {i * 1e-5, 0, 0});
+  for (int i = 0; i < 100000; ++i) fine.edges.insert(fine.edges.end(), {i, i + 1});
+  CHECK_NOTHROW(fine.validate());
+  CHECK_FALSE(square().hasFaces());
+}
