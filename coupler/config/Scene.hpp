@@ -111,7 +111,7 @@ struct ExchangeSettings {
   /// The writer writes this data before initialize() (e.g. the solid's undeformed area).
   bool initialize = false;
   /// `check-overlap:` before the first window the reader's mesh must meet the writer's
-  /// (mesh/InterfaceOverlap.hpp, which justifies the default tolerance); `{tolerance: F}` sets the
+  /// (mapping/InterfaceOverlap.hpp, which justifies the default tolerance); `{tolerance: F}` sets the
   /// factor (> 0; of the local mesh size, or of the box size for a point cloud), `false` skips it.
   bool checkOverlap = true;
   double overlapTolerance = 0.5;

@@ -3,8 +3,8 @@
 #include "ParticipantHub.hpp"
 #include "coupler/io/IterationLog.hpp"
 #include "coupler/io/WatchPoints.hpp"
+#include "coupler/mapping/InterfaceOverlap.hpp"
 #include "coupler/mapping/MappingFactory.hpp"
-#include "coupler/mesh/InterfaceOverlap.hpp"
 #include "coupler/scheme/CouplingScheme.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
@@ -89,7 +89,7 @@ std::vector<scheme::CouplingData> buildData(const config::Scene& scene, Particip
     if (e.convert == config::DataConversion::PressureToForce)
       d.toForce = std::make_unique<mapping::PressureToForce>(*d.source);
     if (e.checkOverlap) // before any mapping is computed on meshes that do not meet
-      mesh::checkOverlap(*d.source, *d.target, e.overlapTolerance,
+      mapping::checkOverlap(*d.source, *d.target, e.overlapTolerance,
                          scene.file + ":" + std::to_string(e.line) + ": exchange of " + e.data);
     d.mapping->compute(*d.source, *d.target);
     d.allocate();

@@ -2,7 +2,7 @@
 // that do (non-matching meshes of one surface, the 1D tube's point clouds) pass.
 #include "common/Error.hpp"
 #include "coupler/config/Scene.hpp"
-#include "coupler/mesh/InterfaceOverlap.hpp"
+#include "coupler/mapping/InterfaceOverlap.hpp"
 #include "tests/coupler/support/GmshMeshes.hpp"
 #include "tests/coupler/support/Polylines.hpp"
 
@@ -38,7 +38,7 @@ template <class F> mesh::Mesh moved(mesh::Mesh m, F f) {
 std::string refusal(const mesh::Mesh& source, const mesh::Mesh& target,
                     double tolerance = kTolerance) {
   try {
-    mesh::checkOverlap(source, target, tolerance, "scene.yaml:14: exchange of Pressure");
+    mapping::checkOverlap(source, target, tolerance, "scene.yaml:14: exchange of Pressure");
   } catch (const DataError& e) {
     return e.what();
   }
@@ -89,7 +89,7 @@ TEST_CASE("overlap: non-matching meshes of one surface pass, far below the toler
        test::sphereTriangles("S", 1.0, 0.17)},
   };
   for (const Case& c : cases) {
-    const mesh::Overlap o = mesh::measureOverlap(c.source, c.target);
+    const mapping::Overlap o = mapping::measureOverlap(c.source, c.target);
     INFO(c.what << ": worst ratio " << o.ratio << " (distance " << o.distance << ", size " << o.size
                 << ")");
     CHECK(o.byFaces);
@@ -100,14 +100,14 @@ TEST_CASE("overlap: non-matching meshes of one surface pass, far below the toler
   // target vertex at a chord's middle angle is at the sagitta, the chord is the face size.
   const mesh::Mesh octagon = test::circleEdges("F", 1.0, 8);
   const mesh::Mesh rotated = test::circleEdges("S", 1.0, 8, std::numbers::pi / 8);
-  CHECK(mesh::measureOverlap(octagon, rotated).ratio ==
+  CHECK(mapping::measureOverlap(octagon, rotated).ratio ==
         Approx(std::tan(std::numbers::pi / 16) / 2).epsilon(1e-12));
 }
 
 TEST_CASE("overlap: point clouds compare bounding boxes; the 1D tube passes", "[mesh][overlap]") {
   const mesh::Mesh fluid = tubeFluid(), wall = tubeWall();
   for (const auto& [source, target] : {std::pair{&fluid, &wall}, std::pair{&wall, &fluid}}) {
-    const mesh::Overlap o = mesh::measureOverlap(*source, *target);
+    const mapping::Overlap o = mapping::measureOverlap(*source, *target);
     CHECK_FALSE(o.byFaces);
     CHECK(o.distance == Approx(std::sqrt(1.0 / std::numbers::pi)));
     CHECK(o.ratio == Approx(o.distance / 10)); // both boxes are lines of length 10
@@ -158,7 +158,7 @@ TEST_CASE("overlap: units are recognised both ways, millimetres and centimetres"
   CHECK_THAT(refusal(scaled(fluid, 100, "Fluid-Flag", "Fluid"), solid),
              Contains("mesh Fluid-Flag (participant Fluid) seems to be in centimetres"));
   // The reported vertex is the worst one: 1000 times its position, far off the arc.
-  const mesh::Overlap o = mesh::measureOverlap(fluid, scaled(solid, 1000, "S", "Solid"));
+  const mapping::Overlap o = mapping::measureOverlap(fluid, scaled(solid, 1000, "S", "Solid"));
   CHECK(o.ratio > 10); // the size there is the target's spacing, also 1000 times too large
   CHECK(std::hypot(o.where[0], o.where[1]) == Approx(5.0));
 }
@@ -212,16 +212,26 @@ TEST_CASE("overlap: the wrong boundary group describes a different surface", "[m
   CHECK_THAT(message, Contains("likely cause: they describe different surfaces: check the "
                                "boundary group each participant couples"));
   // The top wall of a straight channel is the bottom one shifted: said so, with the group hint.
+  // The whole line, but for which of the equally far vertices is named.
   const mesh::Mesh straight = owned(test::lineEdges("", 0.0, 10.0, 0.0, 100), "Fluid-Wall", "Fluid");
-  CHECK_THAT(refusal(straight, top), Contains("seems shifted by (0, 1, 0)") &&
-                                         Contains("couples the right boundary group"));
+  const std::string shifted = refusal(straight, top);
+  CHECK_THAT(shifted, Catch::Matchers::StartsWith(
+                          "scene.yaml:14: exchange of Pressure: meshes Fluid-Wall (participant "
+                          "Fluid) and Solid-Wall (participant Solid) do not meet: vertex ("));
+  CHECK_THAT(shifted, Catch::Matchers::EndsWith(
+                          ", 1, 0) of Solid-Wall is 1 m from the faces of Fluid-Wall, 7 times the "
+                          "local mesh size 0.143 m (allowed: 0.5); likely cause: mesh Solid-Wall "
+                          "(participant Solid) seems shifted by (0, 1, 0) from Fluid-Wall "
+                          "(participant Fluid); check the origin of both meshes (or whether each "
+                          "participant couples the right boundary group); if the gap is by design, "
+                          "set check-overlap: {tolerance: F} (or false) on this exchange"));
 }
 
 TEST_CASE("overlap: the tolerance loosens the check for a gap by design", "[mesh][overlap]") {
   // The solid's wall 0.5 mm outside the fluid's; the local size is the solid's spacing, 0.61 mm.
   const mesh::Mesh fluid = owned(test::circleEdges("", 0.005, 80), "Fluid-Wall", "Fluid");
   const mesh::Mesh solid = owned(test::circleEdges("", 0.0055, 57, 0.1), "Solid-Wall", "Solid");
-  const mesh::Overlap o = mesh::measureOverlap(fluid, solid);
+  const mapping::Overlap o = mapping::measureOverlap(fluid, solid);
   CHECK(o.size == Approx(2 * 0.0055 * std::sin(std::numbers::pi / 57)));
   CHECK(o.ratio == Approx(0.0005 / o.size).epsilon(0.02));
   CHECK_THAT(refusal(fluid, solid), Contains("do not meet"));

@@ -1,17 +1,24 @@
-#include "coupler/mesh/InterfaceOverlap.hpp"
+#include "coupler/mapping/InterfaceOverlap.hpp"
 
 #include "common/Error.hpp"
+#include "coupler/mapping/ParallelFor.hpp"
 #include "coupler/mesh/FaceIndex.hpp"
 #include "coupler/mesh/VertexIndex.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <vector>
 
-namespace systole::mesh {
+namespace systole::mapping {
 namespace {
+
+using mesh::FaceIndex;
+using mesh::Mesh;
 
 using Vec3 = std::array<double, 3>;
 
@@ -65,51 +72,83 @@ struct Correction {
   }
 };
 
+// Largest distance between two of the n points at ids: an edge's length, a face's longest edge
+// or diagonal.
+double diameter(const Mesh& mesh, const std::int32_t* ids, std::size_t n) {
+  double d = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      d = std::max(d, distance(mesh.vertex(ids[a]), mesh.vertex(ids[b])));
+  return d;
+}
+
+// The target's own size at each vertex: the largest diameter of its faces (0 on none), or for a
+// point cloud the distance to the nearest other vertex.
+std::vector<double> ownSizes(const Mesh& target) {
+  std::vector<double> size(target.vertexCount(), 0.0);
+  if (target.hasFaces()) {
+    for (const auto& [list, corners] : {std::pair{&target.triangles, 3}, std::pair{&target.quads, 4},
+                                        std::pair{&target.edges, 2}})
+      for (std::size_t f = 0; f < list->size() / corners; ++f) {
+        const std::int32_t* ids = &(*list)[corners * f];
+        const double d = diameter(target, ids, corners);
+        for (int k = 0; k < corners; ++k) size[ids[k]] = std::max(size[ids[k]], d);
+      }
+    return size;
+  }
+  const mesh::VertexIndex vertices(target);
+  parallelFor(target.vertexCount(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::vector<std::size_t> near = vertices.nearest(target.vertex(i), 2);
+      if (near.size() == 2) size[i] = distance(target.vertex(i), target.vertex(near[1]));
+    }
+  });
+  return size;
+}
+
 // The measurement against the source's faces, for the target moved by a correction.
 class FaceMeasure {
 public:
   FaceMeasure(const Mesh& source, const Mesh& target)
-      : source_(source), target_(target), index_(source), spacing_(target.vertexCount(), 0.0) {
-    const VertexIndex vertices(target);
-    for (std::size_t i = 0; i < target.vertexCount(); ++i) {
-      const std::vector<std::size_t> near = vertices.nearest(target.vertex(i), 2);
-      if (near.size() == 2) spacing_[i] = distance(target.vertex(i), target.vertex(near[1]));
-    }
-  }
+      : source_(source), target_(target), index_(source), ownSize_(ownSizes(target)) {}
 
-  // The worst ratio; stops at the first vertex above `stopAbove`.
+  // The worst ratio (ties: the lowest vertex id); once a vertex above `stopAbove` is found, the
+  // rest may be skipped.
   Overlap worst(const Correction& move, double stopAbove) const {
-    Overlap worst;
-    worst.byFaces = true;
-    std::size_t hint = FaceIndex::kNoHint;
-    for (std::size_t i = 0; i < target_.vertexCount(); ++i) {
-      const Vec3 p = move.apply(target_.vertex(i));
-      const FaceIndex::Closest c = index_.closest(p.data(), hint);
-      hint = c.face;
-      const double size = std::max(diameter(c.face), std::abs(move.scale) * spacing_[i]);
-      const double ratio = c.distance / size;
-      if (ratio > worst.ratio || i == 0) worst = {true, ratio, c.distance, size, p};
-      if (ratio > stopAbove) break;
-    }
-    return worst;
+    struct Found {
+      Overlap overlap;
+      std::size_t vertex = 0;
+      bool any = false;
+    } worst;
+    std::mutex merge;
+    std::atomic<bool> stop{false};
+    parallelFor(target_.vertexCount(), 4096, [&](std::size_t begin, std::size_t end) {
+      Found local;
+      std::size_t hint = FaceIndex::kNoHint; // consecutive vertices are usually neighbours
+      for (std::size_t i = begin; i < end && !stop.load(std::memory_order_relaxed); ++i) {
+        const Vec3 p = move.apply(target_.vertex(i));
+        const FaceIndex::Closest c = index_.closest(p.data(), hint);
+        hint = c.face;
+        const auto ids = index_.corners(c.face);
+        const double size =
+            std::max(diameter(source_, ids.data(), ids.size()), std::abs(move.scale) * ownSize_[i]);
+        const double ratio = c.distance / size;
+        if (!local.any || ratio > local.overlap.ratio) local = {{true, ratio, c.distance, size, p}, i, true};
+        if (ratio > stopAbove) stop = true;
+      }
+      const std::lock_guard lock(merge);
+      if (local.any && (!worst.any || local.overlap.ratio > worst.overlap.ratio ||
+                        (local.overlap.ratio == worst.overlap.ratio && local.vertex < worst.vertex)))
+        worst = local;
+    });
+    return worst.overlap;
   }
 
 private:
-  // Largest distance between two corners of the face: its edge length, or longest edge or
-  // diagonal.
-  double diameter(std::size_t face) const {
-    const auto ids = index_.corners(face);
-    double d = 0;
-    for (std::size_t a = 0; a < ids.size(); ++a)
-      for (std::size_t b = a + 1; b < ids.size(); ++b)
-        d = std::max(d, distance(source_.vertex(ids[a]), source_.vertex(ids[b])));
-    return d;
-  }
-
   const Mesh& source_;
   const Mesh& target_;
   FaceIndex index_;
-  std::vector<double> spacing_; ///< per target vertex: distance to its nearest target neighbour
+  std::vector<double> ownSize_; ///< per target vertex
 };
 
 Overlap boxOverlap(const Box& source, Box target, const Correction& move) {
@@ -199,7 +238,7 @@ std::string likelyCause(const Mesh& source, const Mesh& target, double tolerance
 }
 
 Overlap measured(const Mesh& source, const Mesh& target, const std::optional<FaceMeasure>& faces) {
-  return faces ? faces->worst(Correction{}, INFINITY)
+  return faces ? faces->worst(Correction{}, std::numeric_limits<double>::infinity())
                : boxOverlap(boxOf(source), boxOf(target), Correction{});
 }
 
@@ -232,8 +271,8 @@ void checkOverlap(const Mesh& source, const Mesh& target, double tolerance,
   }
   out << " (allowed: " << number(tolerance) << "); likely cause: "
       << likelyCause(source, target, tolerance, faces)
-      << "; or loosen the check (check-overlap: {tolerance: F}, or false)";
+      << "; if the gap is by design, set check-overlap: {tolerance: F} (or false) on this exchange";
   throw DataError(out.str());
 }
 
-} // namespace systole::mesh
+} // namespace systole::mapping
