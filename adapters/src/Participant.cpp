@@ -188,7 +188,8 @@ public:
     connectLock.release(); // the coupler's accept for this job has returned: the next may connect
     implicit_ = welcome.implicit;
     for (const auto& [n, m] : meshes_)
-      channel_->send(protocol::encode(protocol::MeshMessage{n, m.coordinates, m.triangles, m.quads, m.edges}));
+      channel_->send(protocol::encode(
+          protocol::MeshMessage{n, m.coordinates, m.triangles, m.quads, m.edges}));
     protocol::Initialize init;
     for (const auto& e : scene_.coupling.exchanges)
       if (e.from == name_ && e.initialize) init.data.push_back(block(e.fromMesh, e.data));

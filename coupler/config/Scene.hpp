@@ -111,8 +111,9 @@ struct ExchangeSettings {
   /// The writer writes this data before initialize() (e.g. the solid's undeformed area).
   bool initialize = false;
   /// `check-overlap:` before the first window the reader's mesh must meet the writer's
-  /// (mapping/InterfaceOverlap.hpp, which justifies the default tolerance); `{tolerance: F}` sets the
-  /// factor (> 0; of the local mesh size, or of the box size for a point cloud), `false` skips it.
+  /// (mapping/InterfaceOverlap.hpp, which justifies the default tolerance); `{tolerance: F}` sets
+  /// the factor (> 0; of the local mesh size, or of the box size for a point cloud), `false`
+  /// skips the check.
   bool checkOverlap = true;
   double overlapTolerance = 0.5;
   int line = 0;

@@ -90,7 +90,7 @@ std::vector<scheme::CouplingData> buildData(const config::Scene& scene, Particip
       d.toForce = std::make_unique<mapping::PressureToForce>(*d.source);
     if (e.checkOverlap) // before any mapping is computed on meshes that do not meet
       mapping::checkOverlap(*d.source, *d.target, e.overlapTolerance,
-                         scene.file + ":" + std::to_string(e.line) + ": exchange of " + e.data);
+                            scene.file + ":" + std::to_string(e.line) + ": exchange of " + e.data);
     d.mapping->compute(*d.source, *d.target);
     d.allocate();
     if (e.initialize) {

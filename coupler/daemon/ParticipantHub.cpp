@@ -243,7 +243,8 @@ void ParticipantHub::assemble(Link& l) {
       const std::size_t count = part.coordinates.size() / 3;
       mesh.coordinates.insert(mesh.coordinates.end(), part.coordinates.begin(), part.coordinates.end());
       // A rank numbers its vertices from 0; in the whole mesh they follow the earlier ranks'.
-      for (auto [from, to] : {std::pair{&part.triangles, &mesh.triangles}, std::pair{&part.quads, &mesh.quads},
+      for (auto [from, to] : {std::pair{&part.triangles, &mesh.triangles},
+                              std::pair{&part.quads, &mesh.quads},
                               std::pair{&part.edges, &mesh.edges}})
         for (std::int32_t id : *from) {
           if (id < 0 || static_cast<std::size_t>(id) >= count)

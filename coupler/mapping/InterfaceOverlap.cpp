@@ -87,8 +87,8 @@ double diameter(const Mesh& mesh, const std::int32_t* ids, std::size_t n) {
 std::vector<double> ownSizes(const Mesh& target) {
   std::vector<double> size(target.vertexCount(), 0.0);
   if (target.hasFaces()) {
-    for (const auto& [list, corners] : {std::pair{&target.triangles, 3}, std::pair{&target.quads, 4},
-                                        std::pair{&target.edges, 2}})
+    for (const auto& [list, corners] : {std::pair{&target.triangles, 3},
+                                        std::pair{&target.quads, 4}, std::pair{&target.edges, 2}})
       for (std::size_t f = 0; f < list->size() / corners; ++f) {
         const std::int32_t* ids = &(*list)[corners * f];
         const double d = diameter(target, ids, corners);
@@ -133,13 +133,14 @@ public:
         const double size =
             std::max(diameter(source_, ids.data(), ids.size()), std::abs(move.scale) * ownSize_[i]);
         const double ratio = c.distance / size;
-        if (!local.any || ratio > local.overlap.ratio) local = {{true, ratio, c.distance, size, p}, i, true};
+        if (!local.any || ratio > local.overlap.ratio)
+          local = {{true, ratio, c.distance, size, p}, i, true};
         if (ratio > stopAbove) stop = true;
       }
       const std::lock_guard lock(merge);
-      if (local.any && (!worst.any || local.overlap.ratio > worst.overlap.ratio ||
-                        (local.overlap.ratio == worst.overlap.ratio && local.vertex < worst.vertex)))
-        worst = local;
+      const double a = local.overlap.ratio, b = worst.overlap.ratio;
+      const bool worse = a > b || (a == b && local.vertex < worst.vertex);
+      if (local.any && (!worst.any || worse)) worst = local;
     });
     return worst.overlap;
   }

@@ -5,8 +5,8 @@
 // the projection falls outside every face, the nearest edge (linear along it) or the nearest
 // vertex is used instead. Exact for constant and, on edges, triangles and parallelogram quads,
 // linear fields; second order otherwise. Needs faces (edges count) on the `from` mesh: the source
-// for consistent mappings, the target for conservative ones. Cost: compute O((n_from + n_to) log n_from), map O(n_to) (<= 4 weights per
-// vertex).
+// for consistent mappings, the target for conservative ones. Cost: compute
+// O((n_from + n_to) log n_from), map O(n_to) (<= 4 weights per vertex).
 #include "coupler/mesh/LargeArray.hpp"
 #include "coupler/mapping/Mapping.hpp"
 

@@ -38,7 +38,9 @@ struct FaceIndex::Tree {
   // aroundStart[v + 1]). For the walk from a hint towards the nearest face.
   LargeArray<std::uint32_t> aroundStart, aroundFace;
 
-  std::size_t faceCount() const { return triangles.size() / 3 + quads.size() / 4 + edges.size() / 2; }
+  std::size_t faceCount() const {
+    return triangles.size() / 3 + quads.size() / 4 + edges.size() / 2;
+  }
   // Numbering of FaceIndex.hpp: triangles, quads, edges.
   const std::int32_t* corners(std::size_t face, int& count) const {
     const std::size_t t = triangles.size() / 3, q = quads.size() / 4;
@@ -143,7 +145,8 @@ struct FaceIndex::Tree {
 FaceIndex::FaceIndex(const Mesh& mesh) : tree_(std::make_unique<Tree>(mesh)) {
   Tree& t = *tree_;
   if (t.faceCount() == 0)
-    throw DataError("mesh " + mesh.name + ": has no faces (edges, triangles or quads) to project onto");
+    throw DataError("mesh " + mesh.name +
+                    ": has no faces (edges, triangles or quads) to project onto");
   // Entries and the packing algorithm's scratch in a second arena, freed after the build.
   const auto scratch = std::make_shared<TreeArena>();
   std::vector<Entry, TreeAllocator<Entry>> entries{TreeAllocator<Entry>(scratch)};

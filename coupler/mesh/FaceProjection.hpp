@@ -7,7 +7,8 @@
 //
 // Corners are numbered in face order: a b (segment), a b c (triangle), a b c d (quad, a-b-c-d-a
 // its outline). Seed notation: nodes 1, 2, 3 (, 4) are a, b, c (, d).
-//   segment:           x = a + lambda (b - a),  0 < lambda < 1,  phi = (1-lambda) phi_a + lambda phi_b
+//   segment:           x = a + lambda (b - a),   0 < lambda < 1,
+//                      phi = (1 - lambda) phi_a + lambda phi_b
 //   triangle (eq. 3):  x = a + lambda (b - a) + mu (c - b),   0 <= mu <= lambda <= 1,
 //                      phi = mu (phi_c - phi_b) + lambda (phi_b - phi_a) + phi_a
 //   quad (eq. 2):      x = (1-lambda)(1-mu) a + lambda (1-mu) b + lambda mu c + (1-lambda) mu d,

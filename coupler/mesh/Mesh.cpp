@@ -90,7 +90,8 @@ void checkIds(const Mesh& mesh, const std::vector<std::int32_t>& list, int corne
         if (list[f * corners + other] == id) {
           std::ostringstream out;
           out << kind << ' ' << f << " repeats vertex " << id << " (" << idsOf(list, f, corners)
-              << "); " << (corners == 2 ? "an edge needs two" : "a face needs") << " distinct vertices";
+              << "); " << (corners == 2 ? "an edge needs two" : "a face needs")
+              << " distinct vertices";
           fail(mesh, out.str());
         }
       }
@@ -124,7 +125,8 @@ void checkAreas(const Mesh& mesh, const std::vector<std::int32_t>& list, int cor
 
 void checkLengths(const Mesh& mesh, double minimumLength) {
   for (std::size_t e = 0; e < mesh.edges.size() / 2; ++e) {
-    const double length = norm(minus(point(mesh, mesh.edges[2 * e + 1]), point(mesh, mesh.edges[2 * e])));
+    const double length =
+        norm(minus(point(mesh, mesh.edges[2 * e + 1]), point(mesh, mesh.edges[2 * e])));
     if (!(length > minimumLength)) {
       std::ostringstream out;
       out << "edge " << e << " has zero length (" << idsOf(mesh.edges, e, 2)

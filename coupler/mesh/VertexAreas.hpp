@@ -16,9 +16,9 @@
 
 namespace systole::mesh {
 
-/// Lumped area of each vertex [m^2; on edges m, i.e. m^2 per metre of depth], one per vertex; they sum to
-/// the surface area (edges: their total length). Vertices on no face get 0. Precondition:
-/// mesh.validate() passed.
+/// Lumped area of each vertex [m^2; on edges m, i.e. m^2 per metre of depth], one per vertex;
+/// they sum to the surface area (edges: their total length). Vertices on no face get 0.
+/// Precondition: mesh.validate() passed.
 std::vector<double> vertexAreas(const Mesh& mesh);
 
 /// Area vector of each vertex [m^2], 3 per vertex (x y z interleaved): the same shares of each

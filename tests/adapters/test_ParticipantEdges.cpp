@@ -1,15 +1,18 @@
 // Edges travel from the adapter to the coupler: a participant on 2 ranks (two Participant objects
 // over TCP, one thread each; no MPI needed) registers its polyline in two parts, and the
-// coupler's ParticipantHub joins them with each rank's vertex offset, as it joins triangles.
+// coupler's ParticipantHub joins them with each rank's vertex offset, as it joins triangles. And
+// a whole coupler run on such 2D interfaces stops before its first window when they do not meet.
 #include "systole/Participant.hpp"
 #include "common/protocol/Messages.hpp"
 #include "common/transport/IoThread.hpp"
 #include "common/transport/SocketChannel.hpp"
 #include "coupler/config/SceneLoader.hpp"
+#include "coupler/daemon/Coupler.hpp"
 #include "coupler/daemon/ParticipantHub.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -118,4 +121,110 @@ TEST_CASE("the coupler joins the edges of 2 ranks with each rank's vertex offset
   ::unsetenv("SYSTOLE_COUPLER");
   ::unsetenv("SYSTOLE_TOKEN");
   for (const auto& e : errors) CHECK(e.empty());
+}
+
+namespace {
+
+// Fluid and Solid, one window of serial-explicit coupling, nearest projection both ways; `keys`
+// are added to both exchanges.
+std::string writeRunScene(const std::string& label, const std::string& keys) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("systole-adapter-overlap-" + label + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "scene.yaml").string();
+  std::ofstream(path) << "scene: adapter-overlap\n"
+                         "time: {window: 0.1, end: 0.1}\n"
+                         "coupler: {connect-timeout: 20}\n"
+                         "participants:\n"
+                         "  Fluid: {solver: f, mesh: Fluid-Flag}\n"
+                         "  Solid: {solver: s, mesh: Solid-Flag}\n"
+                         "coupling:\n"
+                         "  scheme: serial-explicit\n"
+                         "  order: [Fluid, Solid]\n"
+                         "  exchange:\n"
+                         "    - {data: Pressure, from: Fluid, to: Solid, mapping: nearest-projection" + keys + "}\n"
+                         "    - {data: Displacement, from: Solid, to: Fluid, mapping: nearest-projection" + keys + "}\n"
+                         "output: {dir: " + (dir / "out").string() + "}\n";
+  return path;
+}
+
+// A participant's whole run on the arc of radius 5 mm (`scale` times its coordinates), as a
+// polyline of `segments` edges; returns the error it ended with ("" if none).
+std::string coupledArc(const std::string& path, const std::string& name, int segments, double scale,
+                       const std::string& reads, const std::string& writes) {
+  try {
+    Participant p(name, path);
+    const std::string mesh = name + "-Flag";
+    std::vector<double> coordinates;
+    for (int i = 0; i <= segments; ++i) {
+      const double angle = 0.2 + 2.4 * i / segments;
+      coordinates.insert(coordinates.end(),
+                         {scale * 0.005 * std::cos(angle), scale * 0.005 * std::sin(angle), 0.0});
+    }
+    std::vector<VertexID> ids(segments + 1);
+    p.setMeshVertices(mesh, coordinates, ids);
+    for (int i = 0; i < segments; ++i) p.setMeshEdge(mesh, ids[i], ids[i + 1]);
+    p.initialize();
+    std::vector<double> in(p.getDataDimensions(mesh, reads) * ids.size());
+    std::vector<double> out(p.getDataDimensions(mesh, writes) * ids.size(), 1.0);
+    while (p.isCouplingOngoing()) {
+      const double dt = p.getMaxTimeStepSize();
+      p.readData(mesh, reads, ids, dt, in);
+      p.writeData(mesh, writes, ids, out);
+      p.advance(dt);
+    }
+    p.finalize();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+struct RunResult {
+  int coupler = -1;
+  std::string fluid, solid;
+};
+
+// The coupler and both participants, each in a thread: Fluid on 40 edges, Solid on 57 scaled by
+// `solidScale`.
+RunResult runArcs(const std::string& path, double solidScale) {
+  ::unsetenv("SYSTOLE_COUPLER");
+  ::unsetenv("SYSTOLE_TOKEN");
+  const config::Scene scene = config::loadScene(path);
+  RunResult result;
+  std::thread coupler([&] { result.coupler = daemon::Coupler(scene, "overlap-token").run(); });
+  std::thread fluid([&] { result.fluid = coupledArc(path, "Fluid", 40, 1.0, "Displacement", "Pressure"); });
+  std::thread solid([&] { result.solid = coupledArc(path, "Solid", 57, solidScale, "Pressure", "Displacement"); });
+  fluid.join();
+  solid.join();
+  coupler.join();
+  return result;
+}
+
+} // namespace
+
+TEST_CASE("a 2D run with one interface in millimetres stops before its first window",
+          "[adapter][edges][overlap]") {
+  const RunResult refused = runArcs(writeRunScene("mm", ""), 1000.0);
+  CHECK(refused.coupler == 1);
+  for (const std::string& error : {refused.fluid, refused.solid}) {
+    INFO(error);
+    CHECK_THAT(error, Catch::Contains("the run was aborted: coupler stopped the run: ") &&
+                          Catch::Contains("scene.yaml:11: exchange of Pressure: meshes Fluid-Flag "
+                                          "(participant Fluid) and Solid-Flag (participant Solid) "
+                                          "do not meet") &&
+                          Catch::Contains("likely cause: mesh Solid-Flag (participant Solid) seems "
+                                          "to be in millimetres while Fluid-Flag (participant "
+                                          "Fluid) is in metres"));
+  }
+  // The same meshes in metres run; and in millimetres too once the check is switched off.
+  const RunResult metres = runArcs(writeRunScene("m", ""), 1.0);
+  CHECK(metres.coupler == 0);
+  CHECK(metres.fluid.empty());
+  CHECK(metres.solid.empty());
+  const RunResult unchecked = runArcs(writeRunScene("off", ", check-overlap: false"), 1000.0);
+  CHECK(unchecked.coupler == 0);
+  CHECK(unchecked.fluid.empty());
+  CHECK(unchecked.solid.empty());
 }
