@@ -75,6 +75,36 @@ TEST_CASE("garbage, a foreign version, an unknown type and reordering are refuse
   }
 }
 
+TEST_CASE("a mesh carries its edges after the quads; older peers are refused", "[protocol]") {
+  const MeshMessage mesh{"Fluid-Flag", {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {0, 1, 2},
+                         {0, 1, 2, 3}, {0, 1, 1, 2, 2, 3, 3, 0}};
+  const MeshMessage back = decodeMesh(encode(mesh));
+  CHECK(back.mesh == "Fluid-Flag");
+  CHECK(back.coordinates == mesh.coordinates);
+  CHECK(back.triangles == mesh.triangles);
+  CHECK(back.quads == mesh.quads);
+  CHECK(back.edges == mesh.edges);
+  // Edges only (a 2D interface): the other lists stay empty.
+  const MeshMessage polyline = decodeMesh(encode(MeshMessage{"L", {0, 0, 0, 1, 0, 0}, {}, {}, {0, 1}}));
+  CHECK(polyline.triangles.empty());
+  CHECK(polyline.quads.empty());
+  CHECK(polyline.edges == std::vector<std::int32_t>{0, 1});
+
+  // A Mesh payload from before edges ends after the quads: it is cut short.
+  Frame old = encode(MeshMessage{"M", {0, 0, 0}, {}, {}, {}});
+  old.payload.resize(old.payload.size() - 8); // the (empty) edge array's 64-bit length
+  CHECK_THROWS_WITH(decodeMesh(old), Catch::Contains("garbled Mesh"));
+  // And the header already tells such a peer apart (the version was bumped with the edges).
+  auto bytes = encodeFrame(encode(mesh), 0);
+  const int older = kProtocolVersion - 1;
+  bytes[4] = static_cast<std::uint8_t>(older);
+  bytes[5] = 0;
+  FrameDecoder decoder;
+  CHECK_THROWS_WITH(decoder.feed(bytes),
+                    Catch::Contains("protocol version " + std::to_string(older) +
+                                    " but this build speaks " + std::to_string(kProtocolVersion)));
+}
+
 TEST_CASE("messages round-trip and garbled payloads are refused", "[protocol]") {
   Step step;
   step.action = StepAction::RepeatWindow;
@@ -105,32 +135,4 @@ TEST_CASE("messages round-trip and garbled payloads are refused", "[protocol]") 
   lying.payload[lying.payload.size() - 16] = 0xff;
   CHECK_THROWS_AS(decodeAdvance(lying), ProtocolError);
   CHECK_THROWS_WITH(decodeStep(encode(Refuse{"no"})), Catch::Contains("expected a Step"));
-}
-
-TEST_CASE("a mesh carries its edges after the quads; version 1 peers are refused", "[protocol]") {
-  const MeshMessage mesh{"Fluid-Flag", {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {0, 1, 2},
-                         {0, 1, 2, 3}, {0, 1, 1, 2, 2, 3, 3, 0}};
-  const MeshMessage back = decodeMesh(encode(mesh));
-  CHECK(back.mesh == "Fluid-Flag");
-  CHECK(back.coordinates == mesh.coordinates);
-  CHECK(back.triangles == mesh.triangles);
-  CHECK(back.quads == mesh.quads);
-  CHECK(back.edges == mesh.edges);
-  // Edges only (a 2D interface): the other lists stay empty.
-  const MeshMessage polyline = decodeMesh(encode(MeshMessage{"L", {0, 0, 0, 1, 0, 0}, {}, {}, {0, 1}}));
-  CHECK(polyline.triangles.empty());
-  CHECK(polyline.quads.empty());
-  CHECK(polyline.edges == std::vector<std::int32_t>{0, 1});
-
-  // A version-1 Mesh payload ends after the quads: without the edge array it is cut short.
-  Frame old = encode(MeshMessage{"M", {0, 0, 0}, {}, {}, {}});
-  old.payload.resize(old.payload.size() - 8); // the (empty) edge array's 64-bit length
-  CHECK_THROWS_WITH(decodeMesh(old), Catch::Contains("garbled Mesh"));
-  // And the header already tells a version-1 peer apart.
-  CHECK(kProtocolVersion == 2);
-  auto bytes = encodeFrame(encode(mesh), 0);
-  bytes[4] = 1;
-  bytes[5] = 0;
-  FrameDecoder decoder;
-  CHECK_THROWS_WITH(decoder.feed(bytes), Catch::Contains("protocol version 1 but this build speaks 2"));
 }
