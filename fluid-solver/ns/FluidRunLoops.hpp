@@ -32,10 +32,11 @@ void runCoupled(Coupling& participant, FluidRunner& runner, const std::string& m
   std::vector<VertexId> ids(coordinates.size() / 3);
   participant.setMeshVertices(mesh, coordinates, ids);
   // The interface faces, for the coupler's nearest-projection and pressure-to-force, oriented
-  // out of the fluid. 2D edges (vertex-id pairs) wait for the adapter's setMeshEdges.
+  // out of the fluid: triangles in 3D, edges (vertex-id pairs) in 2D.
   std::vector<VertexId> faces;
   for (int k : runner.interfaceFacets()) faces.push_back(ids[k]);
   if (runner.solver().mesh().dim == 3) participant.setMeshTriangles(mesh, faces);
+  else participant.setMeshEdges(mesh, faces);
   std::vector<double> displacement(3 * ids.size(), 0.0);
   if (participant.requiresInitialData())
     participant.writeData(mesh, written, ids, runner.interfaceData());

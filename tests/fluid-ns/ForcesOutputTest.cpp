@@ -90,7 +90,10 @@ TEST_CASE("output.forces: a coupled run writes one row per completed window") {
   runCoupled(coupling, runner, "Fluid-Wall");
   CHECK(coupling.initialized);
   CHECK(coupling.finalized);
-  CHECK(coupling.triangleCalls == 0); // 2D: edges, once the adapter takes them
+  CHECK(coupling.triangleCalls == 0); // 2D: edges
+  CHECK(coupling.edgeCalls == 1);
+  CHECK(coupling.edges.size() % 2 == 0);
+  CHECK(!coupling.edges.empty());
   CHECK(coupling.writtenName == "Force");
 
   // The reference: the converged steps only, each window's wall held over its two steps.

@@ -22,8 +22,8 @@ struct ScriptedCoupling {
   bool ongoing = true, complete = false, writeCheckpoint = true, readCheckpoint = false;
   bool initialized = false, finalized = false;
   std::int32_t firstId = 0; // ids handed out start here, so a test sees they are mapped
-  int triangleCalls = 0;
-  std::vector<std::int32_t> triangles;
+  int triangleCalls = 0, edgeCalls = 0;
+  std::vector<std::int32_t> triangles, edges;
   std::string writtenName;
   std::vector<double> lastWritten;
   std::vector<std::vector<double>> windowData; // per completed window
@@ -36,6 +36,10 @@ struct ScriptedCoupling {
   void setMeshTriangles(const std::string&, const std::vector<std::int32_t>& ids) {
     ++triangleCalls;
     triangles = ids;
+  }
+  void setMeshEdges(const std::string&, const std::vector<std::int32_t>& ids) {
+    ++edgeCalls;
+    edges = ids;
   }
   bool requiresInitialData() const { return false; }
   void writeData(const std::string&, const std::string& name, const std::vector<std::int32_t>&,
