@@ -11,9 +11,14 @@
 //    preCICE-inherited name). The wall's vertices are (x_i, r0, 0) listed outlet first: the fluid
 //    lists the same x in the opposite order, so the coupler's mapping has real work to do.
 //  - solid-fe: nonlinear finite elements on a gmsh mesh (solid-solver/fe). Coupled, its vertices
-//    are the nodes of the `interface` group; it reads Pressure or Traction there and writes
-//    Displacement, and DisplacementDelta (the change since the window's start) when an exchange
-//    carries it. Implicit coupling checkpoints the full state (u, v, a, t).
+//    are the nodes of the `interface` group (in 3D also its faces, as triangles and quads with
+//    normals out of the solid); it reads settings.read-data there and writes Displacement, and
+//    DisplacementDelta (the change since the window's start) when an exchange carries it.
+//    read-data: Pressure [Pa] (follower, -p n da on the deformed surface), Traction [Pa] (a
+//    Cauchy traction: force per DEFORMED area, ∫ N t da, as a fluid writes it) or Force [N; N/m
+//    in 2D] (nodal forces added as they are, e.g. from convert: pressure-to-force). The scene's
+//    own loads.surface tractions stay dead loads per reference area. Implicit coupling
+//    checkpoints the full state (u, v, a, t).
 // --standalone runs solid-fe with the loads of its settings (participant defaults to "Solid").
 // Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error
 // (systole::guardedMain).
@@ -124,11 +129,13 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   auto& model = problem.model();
   auto& integrator = problem.integrator();
   const int dim = model.dimension();
-  const bool pressure = settings.readData == "Pressure";
-  const int load = model.addSurfaceLoad(settings.interfaceGroup, pressure,
-                                        !settings.material.geometricallyLinear(),
-                                        std::vector<double>(pressure ? 1 : dim, 0.0));
+  const solid::SurfaceLoadKind kind = settings.readData;
+  const std::string readName = solid::dataNameOf(kind);
+  // Pressure and Traction act on the deformed surface (the reference one for linear-elastic).
+  const int load = model.addSurfaceLoad(settings.interfaceGroup, kind, !settings.material.geometricallyLinear(),
+                                        std::vector<double>(kind == solid::SurfaceLoadKind::Pressure ? 1 : dim, 0.0));
   const std::vector<int> nodes = model.surfaceLoad(load).nodes;
+  const int per = model.surfaceLoad(load).valuesPerNode(dim);
   const int n = static_cast<int>(nodes.size());
   std::vector<double> coordinates(3 * n);
   for (int i = 0; i < n; ++i)
@@ -137,11 +144,24 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   Participant participant(args.participant, args.scene);
   std::vector<VertexID> ids(n);
   participant.setMeshVertices(meshName, coordinates, ids);
-  const int readDim = participant.getDataDimensions(meshName, settings.readData);
+  // The interface's faces, for nearest-projection and pressure-to-force: its facets as linear
+  // pieces over the vertices, normals out of the solid. (2D edges: setMeshEdges, once the
+  // adapter has it.)
+  if (dim == 3) {
+    const solid::SurfacePieces pieces = model.surfacePieces(load);
+    std::vector<VertexID> triangles, quads;
+    for (const auto& t : pieces.triangles)
+      for (int v : t) triangles.push_back(ids[v]);
+    for (const auto& q : pieces.quads)
+      for (int v : q) quads.push_back(ids[v]);
+    if (!triangles.empty()) participant.setMeshTriangles(meshName, triangles);
+    if (!quads.empty()) participant.setMeshQuads(meshName, quads);
+  }
+  const int readDim = participant.getDataDimensions(meshName, readName);
   const int writeDim = participant.getDataDimensions(meshName, "Displacement");
   const bool writeDelta = participant.writesData(meshName, "DisplacementDelta");
-  if (!pressure && readDim < dim)
-    throw ConfigError(args.scene + ": Traction must have " + std::to_string(dim) + " components");
+  if (readDim < per)
+    throw ConfigError(args.scene + ": " + readName + " must have " + std::to_string(per) + " components");
   std::vector<double> readValues(static_cast<std::size_t>(n) * readDim, 0.0);
   std::vector<double> displacement(static_cast<std::size_t>(n) * writeDim, 0.0);
   std::vector<double> delta(writeDelta ? displacement.size() : 0, 0.0);
@@ -162,11 +182,10 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   while (participant.isCouplingOngoing()) {
     if (participant.requiresWritingCheckpoint()) checkpoint = integrator.state();
     const double dt = participant.getMaxTimeStepSize();
-    participant.readData(meshName, settings.readData, ids, dt, readValues);
+    participant.readData(meshName, readName, ids, dt, readValues);
     auto& values = model.surfaceLoad(load).values;
     for (int i = 0; i < n; ++i)
-      for (int k = 0; k < (pressure ? 1 : dim); ++k)
-        values[i * (pressure ? 1 : dim) + k] = readValues[i * readDim + k];
+      for (int k = 0; k < per; ++k) values[i * per + k] = readValues[i * readDim + k];
     integrator.step(dt);
     gatherDisplacement(integrator.state().u, displacement);
     participant.writeData(meshName, "Displacement", ids, displacement);

@@ -58,4 +58,20 @@ Shape shapeOf(CellType type) { return info(type).shape; }
 CellType facetTypeOf(CellType type) { return info(type).facet; }
 CellType linearTypeOf(CellType type) { return info(type).linear; }
 
+std::vector<std::vector<int>> linearPiecesOf(CellType type) {
+  // Mid-edge nodes follow the corners in gmsh order: Tri6 3 = (0,1), 4 = (1,2), 5 = (2,0); Quad8/9
+  // 4 = (0,1), 5 = (1,2), 6 = (2,3), 7 = (3,0), Quad9 8 = centre. Every piece keeps the
+  // counter-clockwise order of the reference cell.
+  switch (type) {
+  case Line2: return {{0, 1}};
+  case Line3: return {{0, 2}, {2, 1}};
+  case Tri3: return {{0, 1, 2}};
+  case Tri6: return {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}};
+  case Quad4: return {{0, 1, 2, 3}};
+  case Quad8: return {{0, 4, 7}, {4, 1, 5}, {5, 2, 6}, {7, 6, 3}, {4, 5, 6, 7}};
+  case Quad9: return {{0, 4, 8, 7}, {4, 1, 5, 8}, {8, 5, 2, 6}, {7, 8, 6, 3}};
+  default: return {};
+  }
+}
+
 } // namespace systole::fem

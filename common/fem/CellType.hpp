@@ -2,6 +2,7 @@
 // The element shapes the finite-element code knows, with gmsh's numbering of them. Node order
 // within a cell is always gmsh's (see https://gmsh.info/doc/texinfo/gmsh.html#Node-ordering).
 #include <string>
+#include <vector>
 
 namespace systole::fem {
 
@@ -27,5 +28,12 @@ Shape shapeOf(CellType type);
 CellType facetTypeOf(CellType type);
 /// The linear cell on the corners (Tri6 -> Tri3), for visualization.
 CellType linearTypeOf(CellType type);
+/// A line or surface cell split into linear pieces on all its nodes (local indices, gmsh order),
+/// each with the cell's own orientation (same normal by the right-hand rule) and together covering
+/// it exactly when the cell is straight-sided: Line2/Tri3/Quad4 → themselves, Line3 → 2 lines
+/// (a–m, m–b), Tri6 → 4 triangles (3 at the corners, 1 on the mid-edge nodes), Quad8 → 4 corner
+/// triangles and the quad on the mid-edge nodes, Quad9 → 4 quads around the centre node.
+/// Empty for other types.
+std::vector<std::vector<int>> linearPiecesOf(CellType type);
 
 } // namespace systole::fem

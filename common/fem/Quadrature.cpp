@@ -93,6 +93,18 @@ QuadratureRule simplexRule(int dim, int degree) {
     rule.weights = {1.0 / 6, 1.0 / 6, 1.0 / 6};
     return rule;
   }
+  if (degree <= 4 && dim == 2) {
+    // Strang & Fix / Dunavant (1985): 6 points, degree 4, positive weights (the collapsed
+    // product needs 16 for degree 4). Barycentric (a, a, 1 - 2a) and its permutations.
+    const double a[2] = {0.44594849091596488631832925388305, 0.091576213509770743459571463402202};
+    const double w[2] = {0.22338158967801146569500700843312, 0.10995174365532186763832632490021};
+    for (int k = 0; k < 2; ++k) {
+      const double b = 1 - 2 * a[k];
+      rule.points.insert(rule.points.end(), {{a[k], a[k], 0}, {b, a[k], 0}, {a[k], b, 0}});
+      rule.weights.insert(rule.weights.end(), 3, 0.5 * w[k]);
+    }
+    return rule;
+  }
   if (degree == 2 && dim == 3) {
     const double a = 0.5854101966249685, b = 0.1381966011250105;
     rule.points = {{b, b, b}, {a, b, b}, {b, a, b}, {b, b, a}};

@@ -1,7 +1,8 @@
 #pragma once
 // Gauss quadrature on the reference cells of ReferenceElement (same coordinates). Lines,
 // quadrilaterals and hexahedra use tensor Gauss–Legendre rules; triangles and tetrahedra use
-// symmetric rules for degree ≤ 2 and collapsed (Duffy) Gauss–Legendre products above.
+// symmetric rules for degree ≤ 2 (triangles ≤ 4) and collapsed (Duffy) Gauss–Legendre products
+// above.
 #include "common/fem/CellType.hpp"
 
 #include <Eigen/Dense>

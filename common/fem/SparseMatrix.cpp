@@ -11,6 +11,23 @@ int SparsityPattern::find(int row, int col) const {
   return (it != end && *it == col) ? static_cast<int>(it - columns.begin()) : -1;
 }
 
+std::vector<int> SparsityPattern::nodeBlockOffsets(const CellBlock& block, int dofsPerNode) const {
+  const int n = block.nodesPerCell();
+  std::vector<int> offsets(static_cast<std::size_t>(block.size()) * n * n);
+  for (int c = 0; c < block.size(); ++c) {
+    const int* nodes = block.cell(c);
+    for (int a = 0; a < n; ++a) {
+      const int row = nodes[a] * dofsPerNode;
+      for (int b = 0; b < n; ++b) {
+        const int k = find(row, nodes[b] * dofsPerNode);
+        assert(k >= 0 && "node pair outside the sparsity pattern");
+        offsets[(static_cast<std::size_t>(c) * n + a) * n + b] = k - rowStart[row];
+      }
+    }
+  }
+  return offsets;
+}
+
 std::shared_ptr<const SparsityPattern> SparsityPattern::fromCells(
     int nodeCount, const std::vector<CellBlock>& blocks, int dofsPerNode) {
   // Node graph first (small), then expanded to dofs.
@@ -66,6 +83,31 @@ void SparseMatrix::add(const std::vector<int>& dofs, const Eigen::MatrixXd& K) {
       const int* it = std::lower_bound(cols + begin, cols + end, dofs[j]);
       assert(it != cols + end && *it == dofs[j]);
       values_[it - cols] += K(i, j);
+    }
+  }
+}
+
+void SparseMatrix::addNodeBlocks(const int* nodes, int count, int dofsPerNode, const int* offsets,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& K) {
+  const int d = dofsPerNode;
+  const int* cols = pattern_->columns.data();
+  for (int a = 0; a < count; ++a) {
+    const int row = nodes[a] * d;
+    const int begin = pattern_->rowStart[row], end = pattern_->rowStart[row + 1];
+    assert(pattern_->rowStart[row + d] - begin == d * (end - begin));
+    for (int b = 0; b < count; ++b) {
+      int offset;
+      if (offsets) {
+        offset = offsets[a * count + b];
+      } else {
+        const int* it = std::lower_bound(cols + begin, cols + end, nodes[b] * d);
+        assert(it != cols + end && *it == nodes[b] * d);
+        offset = static_cast<int>(it - cols) - begin;
+      }
+      for (int i = 0; i < d; ++i) {
+        double* target = values_.data() + pattern_->rowStart[row + i] + offset;
+        for (int k = 0; k < d; ++k) target[k] += K(a * d + i, b * d + k);
+      }
     }
   }
 }

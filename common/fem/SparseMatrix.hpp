@@ -19,6 +19,11 @@ struct SparsityPattern {
   /// Position of (row, col) in columns/values; -1 when not in the pattern.
   int find(int row, int col) const;
 
+  /// Per cell of `block` and node pair (a, b), a × count + b: where node b's first column sits
+  /// within each row of node a, counted from the row's start (every row of a node lists the same
+  /// columns in a pattern from fromCells). What addNodeBlocks needs to scatter without search.
+  std::vector<int> nodeBlockOffsets(const CellBlock& block, int dofsPerNode) const;
+
   /// The pattern of every dof pair that shares a cell of `blocks`.
   static std::shared_ptr<const SparsityPattern> fromCells(int nodeCount,
                                                           const std::vector<CellBlock>& blocks,
@@ -39,6 +44,12 @@ public:
   void add(int row, int col, double value);
   /// Adds a dense element matrix: K(i,j) goes to (dofs[i], dofs[j]); negative dofs are skipped.
   void add(const std::vector<int>& dofs, const Eigen::MatrixXd& K);
+  /// Adds the element matrix of `count` nodes with `dofsPerNode` dofs each, rows and columns
+  /// node-major (a × dofsPerNode + i). Needs the pattern of fromCells with the same dofsPerNode.
+  /// `offsets`: the cell's count² entries of SparsityPattern::nodeBlockOffsets, or nullptr to
+  /// search them (one search per node pair).
+  void addNodeBlocks(const int* nodes, int count, int dofsPerNode, const int* offsets,
+                     const Eigen::Ref<const Eigen::MatrixXd>& K);
   /// y = A x.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// A ← (A + Aᵀ)/2 (the pattern is symmetric: it comes from cells).

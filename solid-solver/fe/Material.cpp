@@ -15,17 +15,18 @@ std::pair<int, int> voigtPair(int dim, int I) {
   return dim == 2 ? pairs2[I] : pairs3[I];
 }
 
-void Material::evaluate(const Eigen::MatrixXd& F, Eigen::MatrixXd& S, Eigen::MatrixXd& D) const {
-  const int dim = static_cast<int>(F.rows());
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(dim, dim);
+template <int Dim>
+void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<double, Dim, Dim>& S,
+                        Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const {
+  using Tensor = Eigen::Matrix<double, Dim, Dim>;
+  const Tensor I = Tensor::Identity();
   const double l = lambda(), m = mu();
-  const int nv = voigtSize(dim);
-  D.resize(nv, nv);
+  constexpr int nv = Dim == 2 ? 3 : 6;
   auto fillTangent = [&](auto&& C) {
     for (int A = 0; A < nv; ++A)
       for (int B = 0; B < nv; ++B) {
-        const auto [i, j] = voigtPair(dim, A);
-        const auto [k, q] = voigtPair(dim, B);
+        const auto [i, j] = voigtPair(Dim, A);
+        const auto [k, q] = voigtPair(Dim, B);
         D(A, B) = C(i, j, k, q);
       }
   };
@@ -36,7 +37,7 @@ void Material::evaluate(const Eigen::MatrixXd& F, Eigen::MatrixXd& S, Eigen::Mat
       message << "neo-hookean: det F = " << J << " <= 0 (an element is inverted by the deformation)";
       throw DataError(message.str());
     }
-    const Eigen::MatrixXd Cinv = (F.transpose() * F).inverse();
+    const Tensor Cinv = (F.transpose() * F).inverse();
     const double lnJ = std::log(J);
     S = m * (I - Cinv) + l * lnJ * Cinv;
     fillTangent([&](int i, int j, int k, int q) {
@@ -44,14 +45,16 @@ void Material::evaluate(const Eigen::MatrixXd& F, Eigen::MatrixXd& S, Eigen::Mat
     });
     return;
   }
-  const Eigen::MatrixXd E = law == MaterialLaw::LinearElastic
-                                ? Eigen::MatrixXd(0.5 * (F + F.transpose()) - I)
-                                : Eigen::MatrixXd(0.5 * (F.transpose() * F - I));
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (F + F.transpose()) - I)
+                                                     : Tensor(0.5 * (F.transpose() * F - I));
   S = l * E.trace() * I + 2 * m * E;
   fillTangent([&](int i, int j, int k, int q) {
     return l * I(i, j) * I(k, q) + m * (I(i, k) * I(j, q) + I(i, q) * I(j, k));
   });
 }
+
+template void Material::evaluate<2>(const Eigen::Matrix2d&, Eigen::Matrix2d&, Eigen::Matrix3d&) const;
+template void Material::evaluate<3>(const Eigen::Matrix3d&, Eigen::Matrix3d&, Eigen::Matrix<double, 6, 6>&) const;
 
 void Material::check(const std::string& where) const {
   if (!(youngModulus > 0))

@@ -24,9 +24,12 @@ struct Material {
   double mu() const { return youngModulus / (2 * (1 + poisson)); }
   bool geometricallyLinear() const { return law == MaterialLaw::LinearElastic; }
 
-  /// S and the Voigt tangent D at deformation gradient F (dim × dim). Throws DataError when
-  /// det F ≤ 0 for the Neo-Hookean law (an element turned inside out).
-  void evaluate(const Eigen::MatrixXd& F, Eigen::MatrixXd& S, Eigen::MatrixXd& D) const;
+  /// S and the Voigt tangent D at deformation gradient F (Dim = 2 or 3), fixed-size so the
+  /// quadrature loops never allocate. Throws DataError when det F ≤ 0 for the Neo-Hookean law (an
+  /// element turned inside out).
+  template <int Dim>
+  void evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<double, Dim, Dim>& S,
+                Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const;
 
   /// Throws ConfigError "<where>: ..." for E ≤ 0, ν outside (-1, 0.5), ρ < 0.
   void check(const std::string& where) const;

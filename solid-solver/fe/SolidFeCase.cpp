@@ -42,8 +42,9 @@ SolidFeCase::SolidFeCase(const SolidFeSettings& settings) : settings_(settings) 
     model_->setGravity(Eigen::Map<const Eigen::VectorXd>(settings_.gravity.data(), dim));
   }
   for (const auto& load : settings_.surfaceLoads) {
-    if (!load.isPressure) requireSize(load.value, dim, "settings.loads.surface '" + load.group + "'");
-    model_->addSurfaceLoad(load.group, load.isPressure,
+    if (load.kind != SurfaceLoadKind::Pressure)
+      requireSize(load.value, dim, "settings.loads.surface '" + load.group + "'");
+    model_->addSurfaceLoad(load.group, load.kind,
                            load.follower && !settings_.material.geometricallyLinear(), load.value);
   }
   if (!settings_.interfaceGroup.empty()) (void)model_->mesh().group(settings_.interfaceGroup, dim - 1);

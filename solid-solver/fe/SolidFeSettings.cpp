@@ -1,5 +1,6 @@
 #include "solid-solver/fe/SolidFeSettings.hpp"
 
+#include "common/Error.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 
 namespace systole::solid {
@@ -35,10 +36,16 @@ void readLoads(const Settings& s, SolidFeSettings& r) {
     SurfaceLoadSettings load;
     load.group = entry.requiredString("group");
     const std::string type = entry.child("type").choice({"pressure", "traction"}, "pressure");
-    load.isPressure = type == "pressure";
-    load.follower = entry.boolean("follower", true);
+    load.kind = type == "pressure" ? SurfaceLoadKind::Pressure : SurfaceLoadKind::Traction;
+    const Settings follower = entry.child("follower");
+    load.follower = load.kind == SurfaceLoadKind::Pressure && follower.boolean(true);
+    if (load.kind == SurfaceLoadKind::Traction && follower.present()) {
+      // Only a coupled Traction (read-data) follows the deformed surface.
+      follower.error("is for type: pressure only; a traction here is a dead load per reference "
+                     "area (remove the key)");
+    }
     const Settings value = entry.child("value");
-    if (load.isPressure) load.value = {value.number(0.0)};
+    if (load.kind == SurfaceLoadKind::Pressure) load.value = {value.number(0.0)};
     else load.value = value.numbers();
     entry.finish();
     r.surfaceLoads.push_back(load);
@@ -55,6 +62,22 @@ void readTime(const Settings& s, SolidFeSettings& r) {
 }
 
 } // namespace
+
+SurfaceLoadKind readDataFromName(const std::string& name) {
+  if (name == "Pressure") return SurfaceLoadKind::Pressure;
+  if (name == "Traction") return SurfaceLoadKind::Traction;
+  if (name == "Force") return SurfaceLoadKind::Force;
+  throw ConfigError("unknown read-data '" + name + "'; use Pressure, Traction or Force");
+}
+
+std::string dataNameOf(SurfaceLoadKind kind) {
+  switch (kind) {
+  case SurfaceLoadKind::Pressure: return "Pressure";
+  case SurfaceLoadKind::Traction: return "Traction";
+  case SurfaceLoadKind::Force: return "Force";
+  }
+  return "?";
+}
 
 SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const std::string& participant) {
   const SceneParticipant entry = findSceneParticipant(scene, participant);
@@ -83,6 +106,8 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
   r.integrator.newton.maxIterations = static_cast<int>(newton.integer("max-iterations", 30, Range::atLeast(1)));
   r.integrator.newton.residualTolerance = newton.number("residual-tolerance", 1e-8, Range::positive());
   r.integrator.newton.incrementTolerance = newton.number("increment-tolerance", 1e-8, Range::positive());
+  r.integrator.newton.tangentReuse =
+      newton.number("tangent-reuse", r.integrator.newton.tangentReuse, Range::between(0, 0.9));
   const std::string loadStiffness =
       newton.child("load-stiffness").choice({"auto", "full", "symmetric", "off"}, "auto");
   newton.finish();
@@ -93,7 +118,7 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
       linear.string("petsc-options", r.integrator.linearSolver.petscOptions);
   linear.finish();
   r.interfaceGroup = s.string("interface", "");
-  r.readData = s.child("read-data").choice({"Pressure", "Traction"}, "Pressure");
+  r.readData = readDataFromName(s.child("read-data").choice({"Pressure", "Traction", "Force"}, "Pressure"));
   const Settings output = s.child("output");
   r.outputDir = output.string("dir", "out/" + participant);
   r.fieldsEvery = static_cast<int>(output.integer("fields-every", 1, Range::atLeast(0)));

@@ -12,11 +12,20 @@
 //     time: {scheme: generalized-alpha, spectral-radius: 0.8}   # static | newmark | generalized-alpha
 //     static: {load-steps: 1}
 //     newton: {max-iterations: 30, residual-tolerance: 1e-8, increment-tolerance: 1e-8,
-//              load-stiffness: auto}   # follower-pressure tangent: auto | full | symmetric | off
+//              load-stiffness: auto,   # follower-load tangent: auto | full | symmetric | off
+//              tangent-reuse: 0.1}     # dynamic steps keep the factored tangent while each
+//                                      # iteration cuts the residual 10x (0: new every iteration)
 //     linear-solver: {type: cholmod, petsc-options: "-ksp_type cg -pc_type hypre"}  # | umfpack | petsc
 //     interface: interface      # coupling: the boundary group whose nodes are exchanged
-//     read-data: Pressure       # coupling: Pressure (follower) or Traction, read at those nodes
+//     read-data: Pressure       # coupling: Pressure | Traction | Force, read at those nodes
 //     output: {dir: out/x, fields-every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}
+//
+// Loads: a `pressure` in loads.surface follows the deformed surface unless `follower: false`
+// (always the reference surface with linear-elastic); a `traction` there is dead, per REFERENCE
+// area. What the solid reads from the coupler (read-data) acts on the deformed surface (reference
+// one with linear-elastic): Pressure [Pa] as -p n da; Traction [Pa] as a Cauchy traction, force
+// per DEFORMED area, ∫ N t da (what a fluid writes); Force [N; N/m in 2D] as nodal forces added
+// to f_ext as they are (what a conservative mapping or convert: pressure-to-force delivers).
 //
 // Paths are relative to the directory the solver runs in (the repository root for scripts/run).
 #include "common/fem/LinearSolver.hpp"
@@ -37,8 +46,8 @@ struct BoundaryCondition {
 
 struct SurfaceLoadSettings {
   std::string group;
-  bool isPressure = true;
-  bool follower = true;
+  SurfaceLoadKind kind = SurfaceLoadKind::Pressure; ///< Pressure or Traction (per reference area)
+  bool follower = true;                             ///< pressure only
   std::vector<double> value;
 };
 
@@ -53,7 +62,7 @@ struct SolidFeSettings {
   IntegratorSettings integrator;
   int loadSteps = 1;
   std::string interfaceGroup;
-  std::string readData = "Pressure";
+  SurfaceLoadKind readData = SurfaceLoadKind::Pressure; ///< coupled: what is read at the interface
   std::string outputDir;
   int fieldsEvery = 1;
   std::vector<fem::WatchPoint> watch;
@@ -64,5 +73,9 @@ struct SolidFeSettings {
   /// with every problem found ("<file>:<line>: <key>: ...").
   static SolidFeSettings fromScene(const yaml::Settings& scene, const std::string& participant);
 };
+
+/// "Pressure", "Traction", "Force" (the coupler's data names) and back.
+SurfaceLoadKind readDataFromName(const std::string& name);
+std::string dataNameOf(SurfaceLoadKind kind);
 
 } // namespace systole::solid

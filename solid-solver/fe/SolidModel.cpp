@@ -4,7 +4,8 @@
 #include "common/fem/Geometry.hpp"
 #include "common/fem/Partition.hpp"
 #include "common/fem/Quadrature.hpp"
-#include "common/fem/ReferenceElement.hpp"
+#include "common/fem/TabulatedShapes.hpp"
+#include "solid-solver/fe/ElementKernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,70 @@ namespace systole::solid {
 
 using fem::CellBlock;
 
+namespace {
+
+// Facets have at most 9 nodes (Quad9) in at most 3 dimensions: sized on the stack.
+using FacetNodal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 3>;
+using FacetMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 27, 27>;
+
+const fem::TabulatedShapes& cellShapes(fem::CellType type) {
+  return fem::TabulatedShapes::of(type, fem::defaultQuadratureDegree(type));
+}
+
+// Surface integrands are one degree above the facet's mass: N_a times a polynomial load.
+const fem::TabulatedShapes& facetShapes(fem::CellType type) {
+  return fem::TabulatedShapes::of(type, 2 * fem::degreeOf(type) + 1);
+}
+
+// Rethrows a material failure with the element that caused it.
+[[noreturn]] void failIn(const fem::Mesh& mesh, const CellBlock& block, int c, const Error& e) {
+  std::ostringstream message;
+  message << mesh.source << ": element " << block.tags[c] << ": " << e.what();
+  throw DataError(message.str());
+}
+
+// Reference coordinates (and displacements, when `u` is given) of cell c's nodes, row per node.
+template <class Nodal>
+void gather(const fem::Mesh& mesh, const CellBlock& block, int c, const Eigen::VectorXd* u, Nodal& X,
+            Nodal* U) {
+  const int dim = static_cast<int>(X.cols());
+  const int* nodes = block.cell(c);
+  for (int a = 0; a < X.rows(); ++a)
+    for (int k = 0; k < dim; ++k) {
+      X(a, k) = mesh.coordinates[3 * nodes[a] + k];
+      if (U) (*U)(a, k) = (*u)[nodes[a] * dim + k];
+    }
+}
+
+// The facet's tangents x,ξ (and x,η) at point q: column j = Σ_a x_a dN_a/dξ_j.
+Eigen::Matrix<double, 3, 2> tangents(const FacetNodal& x, const Eigen::MatrixXd& dN) {
+  Eigen::Matrix<double, 3, 2> T = Eigen::Matrix<double, 3, 2>::Zero();
+  for (int a = 0; a < x.rows(); ++a)
+    for (int j = 0; j < dN.cols(); ++j)
+      for (int k = 0; k < x.cols(); ++k) T(k, j) += x(a, k) * dN(a, j);
+  return T;
+}
+
+// n da per unit reference measure, by the facet's own orientation (fem::facetNormal's rule).
+Eigen::Vector3d areaVector(const Eigen::Matrix<double, 3, 2>& T, int dim) {
+  if (dim == 2) return {T(1, 0), -T(0, 0), 0};
+  return T.col(0).cross(T.col(1));
+}
+
+// Facet c of block b of `load`: its node coordinates (row per node), moved by u when `deformed`.
+void facetCoordinates(const fem::Mesh& mesh, const SurfaceLoad& load, std::size_t b, int c,
+                      const Eigen::VectorXd& u, bool deformed, FacetNodal& x) {
+  const int dim = mesh.dimension;
+  const auto& block = load.facets[b];
+  const int* nodes = block.cell(c);
+  x.resize(block.nodesPerCell(), dim);
+  for (int a = 0; a < x.rows(); ++a)
+    for (int k = 0; k < dim; ++k)
+      x(a, k) = mesh.coordinates[3 * nodes[a] + k] + (deformed ? u[nodes[a] * dim + k] : 0.0);
+}
+
+} // namespace
+
 SolidModel::SolidModel(fem::Mesh mesh, Material material)
     : mesh_(std::move(mesh)), material_(material) {
   mesh_.validate();
@@ -23,6 +88,21 @@ SolidModel::SolidModel(fem::Mesh mesh, Material material)
   fixed_.assign(dofCount(), 0);
   prescribed_ = Eigen::VectorXd::Zero(dofCount());
   gravity_ = Eigen::VectorXd::Zero(dimension());
+  // ∫ ρ0 N_a dV, over all cells on every rank (no communication needed for gravity).
+  nodalMass_ = Eigen::VectorXd::Zero(mesh_.nodeCount());
+  for (const auto& block : mesh_.cells) {
+    scatter_.push_back(pattern_->nodeBlockOffsets(block, dimension()));
+    withCellKernel(block.type, [&]<int Dim, int N>() {
+      using Kernel = ElementKernel<Dim, N>;
+      typename Kernel::Nodal X;
+      Eigen::Matrix<double, N, 1> nodal;
+      for (int c = 0; c < block.size(); ++c) {
+        gather(mesh_, block, c, nullptr, X, static_cast<typename Kernel::Nodal*>(nullptr));
+        Kernel::mass(material_.density, cellShapes(block.type), X, nullptr, nodal);
+        for (int a = 0; a < N; ++a) nodalMass_[block.cell(c)[a]] += nodal[a];
+      }
+    });
+  }
 }
 
 void SolidModel::setOwnership(int rank, int size) {
@@ -65,17 +145,24 @@ void SolidModel::symmetryGroup(const std::string& name) {
                     "' is not a plane x, y or z = const; use type: fixed or split the group");
 }
 
-int SolidModel::addSurfaceLoad(const std::string& group, bool isPressure, bool follower,
+int SolidModel::addSurfaceLoad(const std::string& group, SurfaceLoadKind kind, bool follower,
                                const std::vector<double>& value) {
   const auto& g = mesh_.group(group, dimension() - 1);
   SurfaceLoad load;
   load.group = group;
-  load.isPressure = isPressure;
-  load.follower = isPressure && follower;
+  load.kind = kind;
+  load.follower = kind != SurfaceLoadKind::Force && follower;
   load.facets = g.blocks;
-  for (const auto& block : g.blocks) load.signs.push_back(fem::outwardSigns(mesh_, block));
   load.nodes = g.nodes();
-  const int per = isPressure ? 1 : dimension();
+  for (const auto& block : g.blocks) {
+    load.signs.push_back(fem::outwardSigns(mesh_, block));
+    std::vector<int> entries(block.nodes.size());
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      entries[i] = static_cast<int>(std::lower_bound(load.nodes.begin(), load.nodes.end(), block.nodes[i]) -
+                                    load.nodes.begin());
+    load.entries.push_back(std::move(entries));
+  }
+  const int per = load.valuesPerNode(dimension());
   load.values.resize(load.nodes.size() * per);
   for (std::size_t i = 0; i < load.nodes.size(); ++i)
     for (int k = 0; k < per; ++k) load.values[i * per + k] = value[k];
@@ -83,132 +170,115 @@ int SolidModel::addSurfaceLoad(const std::string& group, bool isPressure, bool f
   return static_cast<int>(loads_.size()) - 1;
 }
 
-namespace {
-
-// Rethrows a material failure with the element that caused it.
-[[noreturn]] void failIn(const fem::Mesh& mesh, const CellBlock& block, int c, const Error& e) {
-  std::ostringstream message;
-  message << mesh.source << ": element " << block.tags[c] << ": " << e.what();
-  throw DataError(message.str());
+SurfacePieces SolidModel::surfacePieces(int index) const {
+  const SurfaceLoad& load = loads_[index];
+  SurfacePieces pieces;
+  std::vector<int> piece;
+  for (std::size_t b = 0; b < load.facets.size(); ++b) {
+    const auto& block = load.facets[b];
+    const auto table = fem::linearPiecesOf(block.type);
+    const int n = block.nodesPerCell();
+    for (int c = 0; c < block.size(); ++c) {
+      const int* entries = load.entries[b].data() + static_cast<std::size_t>(c) * n;
+      for (const auto& local : table) {
+        piece.clear();
+        for (int a : local) piece.push_back(entries[a]);
+        // Reversing the order flips the right-hand-rule normal: outward for every piece.
+        if (load.signs[b][c] < 0) std::reverse(piece.begin(), piece.end());
+        if (piece.size() == 2) pieces.edges.push_back({piece[0], piece[1]});
+        else if (piece.size() == 3) pieces.triangles.push_back({piece[0], piece[1], piece[2]});
+        else pieces.quads.push_back({piece[0], piece[1], piece[2], piece[3]});
+      }
+    }
+  }
+  return pieces;
 }
-
-} // namespace
 
 void SolidModel::internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f,
                                fem::SparseMatrix* K) const {
-  const int dim = dimension();
-  const int nv = voigtSize(dim);
-  const bool linear = material_.geometricallyLinear();
   f.setZero(dofCount());
   if (K) K->setZero();
-  Eigen::MatrixXd X, G, Ue, F, S, D, B, Ke, P;
-  Eigen::VectorXd N, fe;
-  std::vector<int> dofs;
   for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {
     const auto& block = mesh_.cells[bi];
-    const auto& ref = fem::ReferenceElement::of(block.type);
-    const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), fem::defaultQuadratureDegree(block.type));
-    const int n = block.nodesPerCell();
-    const int ne = n * dim;
-    dofs.resize(ne);
-    Ue.resize(n, dim);
-    B.resize(nv, ne);
-    for (int c = 0; c < block.size(); ++c) {
-      if (!mine(bi, c)) continue;
-      fem::cellCoordinates(mesh_, block, c, X);
-      const int* nodes = block.cell(c);
-      for (int a = 0; a < n; ++a)
-        for (int k = 0; k < dim; ++k) {
-          dofs[a * dim + k] = nodes[a] * dim + k;
-          Ue(a, k) = u[nodes[a] * dim + k];
-        }
-      fe.setZero(ne);
-      if (K) Ke.setZero(ne, ne);
-      for (int q = 0; q < rule.size(); ++q) {
-        const double dV = rule.weights[q] * fem::physicalGradients(ref, X, rule.points[q], N, G);
-        F = Eigen::MatrixXd::Identity(dim, dim) + Ue.transpose() * G; // F_iJ = δ + u_i,J
+    withCellKernel(block.type, [&]<int Dim, int N>() {
+      using Kernel = ElementKernel<Dim, N>;
+      const auto& shapes = cellShapes(block.type);
+      typename Kernel::Nodal X, U;
+      typename Kernel::Vector fe;
+      typename Kernel::Matrix Ke;
+      for (int c = 0; c < block.size(); ++c) {
+        if (!mine(bi, c)) continue;
+        gather(mesh_, block, c, &u, X, &U);
         try {
-          material_.evaluate(F, S, D);
+          Kernel::internalForce(material_, shapes, X, U, fe, K ? &Ke : nullptr);
         } catch (const Error& e) {
           failIn(mesh_, block, c, e);
         }
-        // Kinematics: B maps nodal increments to Voigt strain increments δE (δε when linear).
-        const Eigen::MatrixXd Fk = linear ? Eigen::MatrixXd::Identity(dim, dim) : F;
-        for (int I = 0; I < nv; ++I) {
-          const auto [p, r] = voigtPair(dim, I);
-          for (int a = 0; a < n; ++a)
-            for (int i = 0; i < dim; ++i)
-              B(I, a * dim + i) = p == r ? Fk(i, p) * G(a, p) : Fk(i, p) * G(a, r) + Fk(i, r) * G(a, p);
-        }
-        Eigen::VectorXd Sv(nv);
-        for (int I = 0; I < nv; ++I) Sv[I] = S(voigtPair(dim, I).first, voigtPair(dim, I).second);
-        fe.noalias() += dV * (B.transpose() * Sv);
-        if (!K) continue;
-        Ke.noalias() += dV * (B.transpose() * D * B);
-        if (!linear) {
-          // Geometric stiffness: (∇N_a · S ∇N_b) δ_ik.
-          const Eigen::MatrixXd GSG = dV * (G * S * G.transpose());
-          for (int a = 0; a < n; ++a)
-            for (int b = 0; b < n; ++b)
-              for (int i = 0; i < dim; ++i) Ke(a * dim + i, b * dim + i) += GSG(a, b);
-        }
+        const int* nodes = block.cell(c);
+        for (int a = 0; a < N; ++a)
+          for (int i = 0; i < Dim; ++i) f[nodes[a] * Dim + i] += fe[a * Dim + i];
+        if (K) K->addNodeBlocks(nodes, N, Dim, scatter_[bi].data() + static_cast<std::size_t>(c) * N * N, Ke);
       }
-      for (int i = 0; i < ne; ++i) f[dofs[i]] += fe[i];
-      if (K) K->add(dofs, Ke);
-    }
+    });
   }
   sumOverRanks(f);
+}
+
+void SolidModel::massMatrix(fem::SparseMatrix& M) const {
+  M.setZero();
+  for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {
+    const auto& block = mesh_.cells[bi];
+    withCellKernel(block.type, [&]<int Dim, int N>() {
+      using Kernel = ElementKernel<Dim, N>;
+      typename Kernel::Nodal X;
+      typename Kernel::Matrix Me;
+      Eigen::Matrix<double, N, 1> nodal;
+      for (int c = 0; c < block.size(); ++c) {
+        if (!mine(bi, c)) continue;
+        gather(mesh_, block, c, nullptr, X, static_cast<typename Kernel::Nodal*>(nullptr));
+        Kernel::mass(material_.density, cellShapes(block.type), X, &Me, nodal);
+        M.addNodeBlocks(block.cell(c), N, Dim, scatter_[bi].data() + static_cast<std::size_t>(c) * N * N, Me);
+      }
+    });
+  }
 }
 
 void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eigen::VectorXd& f) const {
   const int dim = dimension();
   f.setZero(dofCount());
-  Eigen::MatrixXd X, G, x;
-  Eigen::VectorXd N, area;
   // Gravity: ∫ ρ0 N_a g dV.
-  if (gravity_.norm() > 0 && material_.density > 0) {
-    for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {
-      const auto& block = mesh_.cells[bi];
-      const auto& ref = fem::ReferenceElement::of(block.type);
-      const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), fem::defaultQuadratureDegree(block.type));
-      for (int c = 0; c < block.size(); ++c) {
-        if (!mine(bi, c)) continue;
-        fem::cellCoordinates(mesh_, block, c, X);
-        const int* nodes = block.cell(c);
-        for (int q = 0; q < rule.size(); ++q) {
-          const double dV = rule.weights[q] * fem::physicalGradients(ref, X, rule.points[q], N, G);
-          for (int a = 0; a < block.nodesPerCell(); ++a)
-            for (int k = 0; k < dim; ++k)
-              f[nodes[a] * dim + k] += loadFactor * material_.density * gravity_[k] * N[a] * dV;
-        }
-      }
-    }
-  }
-  sumOverRanks(f); // the gravity part came from this rank's cells only
-  // Surface loads, values interpolated from the group's nodes (every rank computes all of them).
+  for (int a = 0; a < mesh_.nodeCount(); ++a)
+    for (int k = 0; k < dim; ++k) f[a * dim + k] = loadFactor * nodalMass_[a] * gravity_[k];
+  // Loads on the boundary, values interpolated from the group's nodes (every rank computes all).
+  FacetNodal x;
   for (const auto& load : loads_) {
-    const int per = load.isPressure ? 1 : dim;
+    const int per = load.valuesPerNode(dim);
+    if (load.kind == SurfaceLoadKind::Force) {
+      for (std::size_t i = 0; i < load.nodes.size(); ++i)
+        for (int k = 0; k < dim; ++k) f[load.nodes[i] * dim + k] += loadFactor * load.values[i * per + k];
+      continue;
+    }
     for (std::size_t b = 0; b < load.facets.size(); ++b) {
       const auto& block = load.facets[b];
-      const auto& ref = fem::ReferenceElement::of(block.type);
-      const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), 2 * fem::degreeOf(block.type) + 1);
+      const auto& shapes = facetShapes(block.type);
       const int n = block.nodesPerCell();
-      std::vector<int> local;
       for (int c = 0; c < block.size(); ++c) {
-        loadFacet(load, block, c, u, load.follower, x, local);
+        facetCoordinates(mesh_, load, b, c, u, load.follower, x);
         const int* nodes = block.cell(c);
-        for (int q = 0; q < rule.size(); ++q) {
-          fem::facetNormal(ref, x, rule.points[q], N, area);
-          area *= load.signs[b][c] * rule.weights[q];
-          Eigen::VectorXd t = Eigen::VectorXd::Zero(dim);
-          if (load.isPressure) {
+        const int* entries = load.entries[b].data() + static_cast<std::size_t>(c) * n;
+        for (int q = 0; q < shapes.size(); ++q) {
+          const Eigen::VectorXd& N = shapes.values[q];
+          const Eigen::Vector3d area =
+              load.signs[b][c] * shapes.rule->weights[q] * areaVector(tangents(x, shapes.gradients[q]), dim);
+          Eigen::Vector3d t = Eigen::Vector3d::Zero();
+          if (load.kind == SurfaceLoadKind::Pressure) {
             double p = 0;
-            for (int a = 0; a < n; ++a) p += N[a] * load.values[local[a]];
+            for (int a = 0; a < n; ++a) p += N[a] * load.values[entries[a]];
             t = -p * area; // -p n da
           } else {
             for (int a = 0; a < n; ++a)
-              for (int k = 0; k < dim; ++k) t[k] += N[a] * load.values[local[a] * per + k];
-            t *= area.norm(); // traction per reference area
+              for (int k = 0; k < dim; ++k) t[k] += N[a] * load.values[entries[a] * per + k];
+            t *= area.norm(); // t da (follower) or t dA
           }
           for (int a = 0; a < n; ++a)
             for (int k = 0; k < dim; ++k) f[nodes[a] * dim + k] += loadFactor * N[a] * t[k];
@@ -218,24 +288,9 @@ void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eige
   }
 }
 
-void SolidModel::loadFacet(const SurfaceLoad& load, const fem::CellBlock& block, int c,
-                           const Eigen::VectorXd& u, bool deformed, Eigen::MatrixXd& x,
-                           std::vector<int>& entries) const {
-  const int dim = dimension(), n = block.nodesPerCell();
-  fem::cellCoordinates(mesh_, block, c, x);
-  const int* nodes = block.cell(c);
-  entries.resize(n);
-  for (int a = 0; a < n; ++a) {
-    entries[a] = static_cast<int>(std::lower_bound(load.nodes.begin(), load.nodes.end(), nodes[a]) -
-                                  load.nodes.begin());
-    if (deformed)
-      for (int k = 0; k < dim; ++k) x(a, k) += u[nodes[a] * dim + k];
-  }
-}
-
 bool SolidModel::hasFollowerLoad() const {
   for (const auto& load : loads_)
-    if (load.isPressure && load.follower) return true;
+    if (load.follower) return true;
   return false;
 }
 
@@ -243,86 +298,69 @@ bool SolidModel::addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, f
   if (!hasFollowerLoad()) return false;
   if (rank_ != 0) return true; // the ranks' parts are summed: the surface counts once
   const int dim = dimension();
-  Eigen::MatrixXd x, dN, T, Kf;
-  Eigen::VectorXd N, nodal;
-  std::vector<int> dofs, entries;
+  FacetNodal x;
+  FacetMatrix Kf;
   for (const auto& load : loads_) {
-    if (!load.isPressure || !load.follower) continue;
+    if (!load.follower) continue;
+    const bool pressure = load.kind == SurfaceLoadKind::Pressure;
     for (std::size_t b = 0; b < load.facets.size(); ++b) {
       const auto& block = load.facets[b];
-      const auto& ref = fem::ReferenceElement::of(block.type);
-      const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), 2 * fem::degreeOf(block.type) + 1);
+      const auto& shapes = facetShapes(block.type);
       const int n = block.nodesPerCell();
-      dofs.resize(n * dim);
-      nodal.resize(n);
       for (int c = 0; c < block.size(); ++c) {
-        loadFacet(load, block, c, u, true, x, entries);
-        const int* nodes = block.cell(c);
-        for (int a = 0; a < n; ++a) {
-          nodal[a] = load.values[entries[a]];
-          for (int k = 0; k < dim; ++k) dofs[a * dim + k] = nodes[a] * dim + k;
-        }
+        facetCoordinates(mesh_, load, b, c, u, true, x);
+        const int* entries = load.entries[b].data() + static_cast<std::size_t>(c) * n;
         Kf.setZero(n * dim, n * dim);
-        for (int q = 0; q < rule.size(); ++q) {
-          ref.evaluate(rule.points[q].data(), N, dN);
-          const double scale = loadFactor * load.signs[b][c] * rule.weights[q] * N.dot(nodal);
-          T = x.transpose() * dN; // tangents x,ξ (and x,η)
-          for (int a = 0; a < n; ++a)
-            for (int e = 0; e < n; ++e) {
-              const double w = scale * N[a];
-              auto block3 = Kf.block(a * dim, e * dim, dim, dim);
-              if (dim == 2) {
-                // n da = (y,ξ, -x,ξ): ∂/∂x_e = dN_e,ξ [[0, 1], [-1, 0]].
-                block3(0, 1) += w * dN(e, 0);
-                block3(1, 0) -= w * dN(e, 0);
-              } else {
-                // ∂(t1 × t2)/∂x_e · v = dN_e,ξ (v × t2) + dN_e,η (t1 × v) = (dN_e,η [t1]× - dN_e,ξ [t2]×) v.
-                const Eigen::Vector3d t = dN(e, 1) * T.col(0) - dN(e, 0) * T.col(1);
-                block3(0, 1) -= w * t[2];
-                block3(0, 2) += w * t[1];
-                block3(1, 0) += w * t[2];
-                block3(1, 2) -= w * t[0];
-                block3(2, 0) -= w * t[1];
-                block3(2, 1) += w * t[0];
+        for (int q = 0; q < shapes.size(); ++q) {
+          const Eigen::VectorXd& N = shapes.values[q];
+          const Eigen::MatrixXd& dN = shapes.gradients[q];
+          const double w = loadFactor * shapes.rule->weights[q];
+          const Eigen::Matrix<double, 3, 2> T = tangents(x, dN); // x,ξ (and x,η)
+          if (pressure) {
+            double p = 0;
+            for (int a = 0; a < n; ++a) p += N[a] * load.values[entries[a]];
+            const double scale = w * load.signs[b][c] * p;
+            for (int a = 0; a < n; ++a)
+              for (int e = 0; e < n; ++e) {
+                const double s = scale * N[a];
+                auto block3 = Kf.block(a * dim, e * dim, dim, dim);
+                if (dim == 2) {
+                  // n da = (y,ξ, -x,ξ): ∂/∂x_e = dN_e,ξ [[0, 1], [-1, 0]].
+                  block3(0, 1) += s * dN(e, 0);
+                  block3(1, 0) -= s * dN(e, 0);
+                } else {
+                  // ∂(t1 × t2)/∂x_e · v = dN_e,ξ (v × t2) + dN_e,η (t1 × v) = (dN_e,η [t1]× - dN_e,ξ [t2]×) v.
+                  const Eigen::Vector3d t = dN(e, 1) * T.col(0) - dN(e, 0) * T.col(1);
+                  block3(0, 1) -= s * t[2];
+                  block3(0, 2) += s * t[1];
+                  block3(1, 0) += s * t[2];
+                  block3(1, 2) -= s * t[0];
+                  block3(2, 0) -= s * t[1];
+                  block3(2, 1) += s * t[0];
+                }
               }
-            }
+            continue;
+          }
+          // Traction per deformed area: f_a = ∫ N_a t |n da|; ∂|n da|/∂x_e = g_e with, in 2D,
+          // g_e = dN_e,ξ x,ξ/|x,ξ|, and in 3D (n̂ the unit normal)
+          // g_e = dN_e,ξ (x,η × n̂) + dN_e,η (n̂ × x,ξ).
+          Eigen::Vector3d t = Eigen::Vector3d::Zero();
+          for (int a = 0; a < n; ++a)
+            for (int k = 0; k < dim; ++k) t[k] += N[a] * load.values[entries[a] * dim + k];
+          const Eigen::Vector3d normal = areaVector(T, dim).normalized();
+          for (int e = 0; e < n; ++e) {
+            const Eigen::Vector3d g = dim == 2 ? Eigen::Vector3d(dN(e, 0) * T.col(0).normalized())
+                                               : Eigen::Vector3d(dN(e, 0) * T.col(1).cross(normal) +
+                                                                 dN(e, 1) * normal.cross(T.col(0)));
+            for (int a = 0; a < n; ++a)
+              Kf.block(a * dim, e * dim, dim, dim) -= (w * N[a]) * t.head(dim) * g.head(dim).transpose();
+          }
         }
-        K.add(dofs, Kf);
+        K.addNodeBlocks(block.cell(c), n, dim, nullptr, Kf);
       }
     }
   }
   return true;
-}
-
-void SolidModel::massMatrix(fem::SparseMatrix& M) const {
-  const int dim = dimension();
-  M.setZero();
-  Eigen::MatrixXd X, G, Me;
-  Eigen::VectorXd N;
-  std::vector<int> dofs;
-  for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {
-    const auto& block = mesh_.cells[bi];
-    const auto& ref = fem::ReferenceElement::of(block.type);
-    const auto& rule = fem::quadratureRule(fem::shapeOf(block.type), fem::defaultQuadratureDegree(block.type));
-    const int n = block.nodesPerCell();
-    dofs.resize(n * dim);
-    for (int c = 0; c < block.size(); ++c) {
-      if (!mine(bi, c)) continue;
-      fem::cellCoordinates(mesh_, block, c, X);
-      const int* nodes = block.cell(c);
-      Me.setZero(n * dim, n * dim);
-      for (int q = 0; q < rule.size(); ++q) {
-        const double dV = rule.weights[q] * fem::physicalGradients(ref, X, rule.points[q], N, G);
-        const Eigen::MatrixXd NN = material_.density * dV * (N * N.transpose());
-        for (int a = 0; a < n; ++a)
-          for (int b = 0; b < n; ++b)
-            for (int k = 0; k < dim; ++k) Me(a * dim + k, b * dim + k) += NN(a, b);
-      }
-      for (int a = 0; a < n; ++a)
-        for (int k = 0; k < dim; ++k) dofs[a * dim + k] = nodes[a] * dim + k;
-      M.add(dofs, Me);
-    }
-  }
 }
 
 } // namespace systole::solid

@@ -3,9 +3,11 @@
 // integrals over the reference (undeformed) mesh, unknown = nodal displacement u (node-major,
 // dim components per node). Assembles the internal force f_int(u) = ∫ F S : ∇_X N dV and its
 // consistent tangent (material + geometric part), the consistent mass matrix, and the external
-// loads: gravity (dead), traction per reference area (dead) and pressure on facets, either
-// following the deformed surface (-p n da in the current configuration) or dead (reference
-// normal; used with the small-strain law), and the load stiffness of the follower pressure.
+// loads (SurfaceLoadKind): gravity (dead), pressure and traction on facets, and nodal forces.
+// A follower load acts on the deformed surface; its load stiffness is addLoadStiffness.
+//
+// Cells are evaluated by fixed-size kernels per cell type (ElementKernel.hpp) with the shape
+// functions tabulated once at the quadrature points, so assembly does not allocate.
 //
 // Borrowed: nothing. The model owns its mesh and load data.
 #include "common/fem/Mesh.hpp"
@@ -14,22 +16,43 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace systole::solid {
 
-/// Pressure (scalar per node, positive pushes into the body) or traction (dim values per node)
-/// on the facets of one boundary group.
+/// What the values of a SurfaceLoad are, per node of its group:
+///  - Pressure: p [Pa] (1 value), positive pushes into the body: -p n da, on the deformed
+///    surface when `follower` (else the reference normal and area: small-strain use);
+///  - Traction: t [Pa] (dim values), force per area: per DEFORMED area when `follower` (a Cauchy
+///    traction, ∫ N t da; what a fluid writes), per REFERENCE area otherwise (∫ N t dA, dead:
+///    the scene's loads.surface traction);
+///  - Force: nodal forces [N; N/m in 2D] (dim values) added to f_ext as they are, independent of
+///    the configuration (what a conservative mapping delivers).
+enum class SurfaceLoadKind { Pressure, Traction, Force };
+
+/// A load on the facets (or, for Force, the nodes) of one boundary group.
 struct SurfaceLoad {
   std::string group;
-  bool isPressure = true;
-  bool follower = true;            ///< pressure only: act on the deformed surface
+  SurfaceLoadKind kind = SurfaceLoadKind::Pressure;
+  bool follower = true;                 ///< Pressure/Traction: act on the deformed surface
   std::vector<fem::CellBlock> facets;
-  std::vector<std::vector<int>> signs; ///< per block: ±1 making the facet normal outward
-  std::vector<int> nodes;          ///< the group's nodes (sorted)
-  std::vector<double> values;      ///< per entry of `nodes`: 1 (pressure) or dim numbers
+  std::vector<std::vector<int>> signs;  ///< per block: ±1 making the facet normal outward
+  std::vector<std::vector<int>> entries; ///< per block, per facet node (cell by cell): its index in `nodes`
+  std::vector<int> nodes;               ///< the group's nodes (sorted)
+  std::vector<double> values;           ///< per entry of `nodes`: valuesPerNode() numbers
+  int valuesPerNode(int dim) const { return kind == SurfaceLoadKind::Pressure ? 1 : dim; }
+};
+
+/// A boundary group as linear pieces over the entries of its SurfaceLoad::nodes (the coupling
+/// vertices), each oriented so that its normal by the right-hand rule points out of the solid:
+/// for an edge a→b in 2D, n = (b - a) × e_z; for a triangle (a, b, c), n ∝ (b - a) × (c - a).
+struct SurfacePieces {
+  std::vector<std::array<int, 2>> edges;     ///< 2D meshes
+  std::vector<std::array<int, 3>> triangles; ///< 3D meshes
+  std::vector<std::array<int, 4>> quads;     ///< 3D meshes
 };
 
 class SolidModel {
@@ -55,12 +78,17 @@ public:
 
   // --- loads -------------------------------------------------------------------------------
   void setGravity(const Eigen::VectorXd& g) { gravity_ = g; }
-  /// Adds a uniform load on `group` and returns its index (values can be changed later, e.g.
-  /// by coupling). Pressure: value[0]; traction: dim values.
-  int addSurfaceLoad(const std::string& group, bool isPressure, bool follower,
+  /// Adds a uniform load of `kind` on boundary group `group` and returns its index (values can
+  /// be changed later, e.g. by coupling): `value` has valuesPerNode numbers. `follower` is
+  /// ignored for Force.
+  int addSurfaceLoad(const std::string& group, SurfaceLoadKind kind, bool follower,
                      const std::vector<double>& value);
   SurfaceLoad& surfaceLoad(int index) { return loads_[index]; }
   const std::vector<SurfaceLoad>& surfaceLoads() const { return loads_; }
+  /// The facets of load `index`'s group as linear pieces (fem::linearPiecesOf: Line3 → 2 edges,
+  /// Tri6 → 4 triangles, Quad8 → 4 triangles + 1 quad, Quad9 → 4 quads) over its `nodes`,
+  /// oriented outward (fem::outwardSigns). Straight-sided facets are covered exactly.
+  SurfacePieces surfacePieces(int index) const;
 
   // --- parallel ----------------------------------------------------------------------------
   /// Runs on `size` MPI ranks: this rank assembles only the cells of its part (fem::
@@ -74,14 +102,15 @@ public:
   // --- assembly ----------------------------------------------------------------------------
   /// f_int(u) and, when K is given, the tangent ∂f_int/∂u (K is zeroed first).
   void internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f, fem::SparseMatrix* K) const;
-  /// f_ext(u) × loadFactor (u matters for follower pressure only).
+  /// f_ext(u) × loadFactor (u matters for follower loads only). Every rank gets all of it.
   void externalForce(const Eigen::VectorXd& u, double loadFactor, Eigen::VectorXd& f) const;
-  /// Adds the load stiffness -∂f_ext/∂u × loadFactor of the follower pressures to K (the
-  /// tangent of R = f_int - f_ext): the linearisation of -p n da on the deformed surface,
-  ///   K_ab += ∫ p N_a ∂(n da)/∂x_b,  ∂(n da) = ∂x,ξ × x,η + x,ξ × ∂x,η (3D; 2D: x,ξ rotated).
-  /// Not symmetric element by element; the assembled sum is symmetric when p is uniform and the
-  /// surface's boundary edges are fixed or lie on symmetry planes. K under MPI is this rank's
-  /// part: rank 0 adds the whole surface. False when there is no follower load (K untouched).
+  /// Adds the load stiffness -∂f_ext/∂u × loadFactor of the follower loads to K (the tangent
+  /// of R = f_int - f_ext). Pressure: the linearisation of -p n da on the deformed surface,
+  ///   K_ab += ∫ p N_a ∂(n da)/∂x_b,  ∂(n da) = ∂x,ξ × x,η + x,ξ × ∂x,η (3D; 2D: x,ξ rotated);
+  /// traction: K_ab -= ∫ N_a t ⊗ ∂(da)/∂x_b. Not symmetric element by element; for a uniform
+  /// pressure the assembled sum is symmetric when the surface's boundary edges are fixed or lie
+  /// on symmetry planes. K under MPI is this rank's part: rank 0 adds the whole surface. False
+  /// when there is no follower load (K untouched).
   bool addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const;
   bool hasFollowerLoad() const;
   /// Consistent mass matrix ∫ ρ0 N_a N_b dV (zeroed first).
@@ -94,14 +123,12 @@ private:
   std::vector<char> fixed_;
   Eigen::VectorXd prescribed_;
   Eigen::VectorXd gravity_;
+  Eigen::VectorXd nodalMass_; ///< ∫ ρ0 N_a dV over the whole mesh: gravity is nodalMass_ × g
+  std::vector<std::vector<int>> scatter_; ///< per cell block: SparsityPattern::nodeBlockOffsets
   std::vector<SurfaceLoad> loads_;
   int rank_ = 0, size_ = 1;
   std::vector<std::vector<int>> owner_; ///< per block, per cell: owning rank (empty: all mine)
   bool mine(std::size_t block, int cell) const { return owner_.empty() || owner_[block][cell] == rank_; }
-  /// Facet `c` of `block` (one of `load`'s): its node coordinates, moved by `u` when `deformed`,
-  /// and each node's entry in `load.nodes` (where its values are).
-  void loadFacet(const SurfaceLoad& load, const fem::CellBlock& block, int c, const Eigen::VectorXd& u,
-                 bool deformed, Eigen::MatrixXd& x, std::vector<int>& entries) const;
 };
 
 } // namespace systole::solid

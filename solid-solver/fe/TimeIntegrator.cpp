@@ -44,17 +44,16 @@ void zeroFixed(const std::vector<char>& fixed, Eigen::VectorXd& r) {
 NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
   const auto& fixed = model_.fixed();
   Eigen::VectorXd fint, fext;
-  double loadNorm = 0;
   auto evaluate = [&](const Eigen::VectorXd& u, Eigen::VectorXd& R, fem::SparseMatrix* K) {
     model_.internalForce(u, fint, K);
     model_.externalForce(u, loadFactor, fext);
     R = fint - fext;
     zeroFixed(fixed, R);
-    loadNorm = std::max(loadNorm, fext.norm());
     if (K) {
       addLoadStiffness(u, loadFactor, *K);
       K->constrain(fixed);
     }
+    return std::max(fext.norm(), fint.norm());
   };
   // Prescribed values that changed since the last solve enter through a linear predictor
   // (K Δu = -R - K g on the free dofs, g the jump of the prescribed values), not by moving the
@@ -72,6 +71,7 @@ NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
     R = -(fint - fext) - Kg;
     zeroFixed(fixed, R);
     K_.constrain(fixed);
+    tangentStep_ = 0; // the solver's operator is no dynamic tangent from here on
     solver_->setOperator(K_);
     solver_->solve(R, du);
     zeroFixed(fixed, du);
@@ -83,8 +83,12 @@ NewtonResult TimeIntegrator::solveStatic(double loadFactor) {
   model_.externalForce(state_.u, loadFactor, probe);
   zeroFixed(fixed, probe);
   model_.internalForce(state_.u, fint, nullptr);
-  return solveNewton(evaluate, state_.u, K_, *solver_, settings_.newton,
-                     std::max(probe.norm(), fint.norm()));
+  // Full Newton: a load increment changes the tangent too much for reuse to pay.
+  NewtonSettings newton = settings_.newton;
+  newton.tangentReuse = 0;
+  bool factored = false;
+  tangentStep_ = 0;
+  return solveNewton(evaluate, state_.u, K_, *solver_, newton, std::max(probe.norm(), fint.norm()), factored);
 }
 
 NewtonResult TimeIntegrator::solveStaticIncrementally(int steps) {
@@ -128,6 +132,7 @@ void TimeIntegrator::initialAcceleration() {
   zeroFixed(model_.fixed(), r);
   fem::SparseMatrix M = M_;
   M.constrain(model_.fixed());
+  tangentStep_ = 0;
   solver_->setOperator(M);
   solver_->solve(r, state_.a);
   state_.accelerationKnown = true;
@@ -155,7 +160,8 @@ NewtonResult TimeIntegrator::step(double dt) {
   auto accelerationOf = [&](const Eigen::VectorXd& u) {
     return Eigen::VectorXd(c0 * (u - old.u - dt * old.v) - (0.5 - beta) / beta * old.a);
   };
-  double loadNorm = 0;
+  // The force scale of R: its round-off floor is relative to the inertia, internal and external
+  // forces it balances, not to the load alone (a small load on a swinging body).
   auto evaluate = [&](const Eigen::VectorXd& u, Eigen::VectorXd& R, fem::SparseMatrix* K) {
     const Eigen::VectorXd aMid = (1 - am) * accelerationOf(u) + am * old.a;
     const Eigen::VectorXd uMid = (1 - af) * u + af * old.u;
@@ -165,7 +171,6 @@ NewtonResult TimeIntegrator::step(double dt) {
     model_.sumOverRanks(Ma); // M is this rank's part
     R = Ma + fint - fext;
     zeroFixed(fixed, R);
-    loadNorm = std::max(loadNorm, std::max(fext.norm(), fint.norm()));
     if (K) {
       addLoadStiffness(uMid, 1.0, *K);
       // ∂R/∂u = (1-αm) c0 M + (1-αf) K(uMid): K's pattern is M's.
@@ -174,16 +179,25 @@ NewtonResult TimeIntegrator::step(double dt) {
       for (std::size_t i = 0; i < k.size(); ++i) k[i] = (1 - af) * k[i] + (1 - am) * c0 * m[i];
       K->constrain(fixed);
     }
+    return std::max({Ma.norm(), fint.norm(), fext.norm()});
   };
-  // Predictor: constant velocity; the prescribed dofs keep their values.
-  Eigen::VectorXd u = old.u + dt * old.v;
+  // Predictor: the last displacement. Extrapolating it (u_n + dt v_n) multiplies the velocity of
+  // the mesh's stiff modes by dt: generalized-α with ρ∞ < 1 keeps such velocity (γ > 1/2) after
+  // a sudden load, and the extrapolated start compressed the flag's surface cells by 17 % where
+  // the solution moves them by 1e-6, making the Saint Venant-Kirchhoff tangent indefinite.
+  Eigen::VectorXd u = old.u;
   for (int i = 0; i < model_.dofCount(); ++i)
     if (fixed[i]) u[i] = model_.prescribed()[i];
   Eigen::VectorXd probe;
   model_.externalForce(u, 1.0, probe);
   zeroFixed(fixed, probe);
+  // The effective tangent changes little from one step to the next: start from the factored one
+  // (it depends on dt through c0: same dt only); Newton refreshes it when it contracts too little.
+  bool factored = tangentStep_ == dt;
+  tangentStep_ = 0;
   const NewtonResult result =
-      solveNewton(evaluate, u, K_, *solver_, settings_.newton, std::max(probe.norm(), loadNorm));
+      solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
+  if (factored) tangentStep_ = dt;
   state_.a = accelerationOf(u);
   state_.v = old.v + dt * ((1 - gamma) * old.a + gamma * state_.a);
   state_.u = u;

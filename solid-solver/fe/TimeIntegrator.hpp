@@ -66,6 +66,7 @@ private:
   std::unique_ptr<fem::LinearSolver> solver_;
   fem::SparseMatrix K_, M_;
   bool haveMass_ = false;
+  double tangentStep_ = 0; ///< > 0: the solver holds the dynamic tangent of a step of this size
   SolidState state_;
 };
 

@@ -64,7 +64,7 @@ TEST_CASE("cantilever under tip load matches Timoshenko beam theory within 1 %")
     SolidModel model(beam(2, quads), {MaterialLaw::LinearElastic, E, 0.0, 1000});
     model.fixGroup("clamp", 0, 0.0);
     model.fixGroup("clamp", 1, 0.0);
-    model.addSurfaceLoad("tip", false, false, {0.0, -P / d});
+    model.addSurfaceLoad("tip", SurfaceLoadKind::Traction, false, {0.0, -P / d});
     TimeIntegrator integrator(model, {});
     integrator.solveStatic(1.0);
     double distance = 1;

@@ -41,7 +41,7 @@ double displacementErrorL2(int dim, double h, int order, bool quads, bool serend
     model.symmetryGroup("end0");
     model.symmetryGroup("end1");
   }
-  model.addSurfaceLoad("inner", true, false, {p});
+  model.addSurfaceLoad("inner", SurfaceLoadKind::Pressure, false, {p});
   TimeIntegrator integrator(model, {});
   integrator.solveStatic(1.0);
   const auto& u = integrator.state().u;

@@ -29,7 +29,7 @@ Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
 // ‖K_load v + (f(u+εv) - f(u-εv))/2ε‖ / ‖K_load v‖ (K_load is the tangent of -f_ext).
 double loadStiffnessError(fem::Mesh mesh, const std::string& group) {
   SolidModel model(std::move(mesh), {MaterialLaw::StVenantKirchhoff, 1e6, 0.3, 0});
-  const int load = model.addSurfaceLoad(group, true, true, {1e3});
+  const int load = model.addSurfaceLoad(group, SurfaceLoadKind::Pressure, true, {1e3});
   // A pressure that varies over the surface: the non-symmetric part of K_load depends on it.
   auto& values = model.surfaceLoad(load).values;
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = 1e3 * (1 + 0.5 * std::sin(3.0 * i));
@@ -70,7 +70,7 @@ NewtonRun annulusUnderPressure(LoadStiffness loadStiffness, const std::string& s
                    {MaterialLaw::StVenantKirchhoff, 1e6, 0.3, 0});
   model.symmetryGroup("symmetry-x");
   model.symmetryGroup("symmetry-y");
-  const int load = model.addSurfaceLoad("inner", true, true, {5e4});
+  const int load = model.addSurfaceLoad("inner", SurfaceLoadKind::Pressure, true, {5e4});
   if (varying) {
     // p = p0 (1 + x/a)/2 on the bore: the load stiffness is not symmetric.
     auto& s = model.surfaceLoad(load);
