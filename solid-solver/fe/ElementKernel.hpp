@@ -71,6 +71,18 @@ struct ElementKernel {
     }
   }
 
+  /// ∫ Ψ(F) dV of the cell.
+  static double strainEnergy(const Material& material, const fem::TabulatedShapes& shapes,
+                             const Nodal& X, const Nodal& U) {
+    Nodal G;
+    double sum = 0;
+    for (int q = 0; q < shapes.size(); ++q) {
+      const double dV = gradients(shapes, q, X, G);
+      sum += dV * material.energy<Dim>(Tensor(Tensor::Identity() + U.transpose() * G));
+    }
+    return sum;
+  }
+
   /// Consistent mass ∫ ρ N_a N_b δ_ik dV (overwritten) and the nodal integrals ∫ ρ N_a dV.
   static void mass(double density, const fem::TabulatedShapes& shapes, const Nodal& X, Matrix* M,
                    Eigen::Matrix<double, N, 1>& nodal) {

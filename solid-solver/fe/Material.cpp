@@ -53,6 +53,25 @@ void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<
   });
 }
 
+template <int Dim>
+double Material::energy(const Eigen::Matrix<double, Dim, Dim>& F) const {
+  using Tensor = Eigen::Matrix<double, Dim, Dim>;
+  const Tensor I = Tensor::Identity();
+  const double l = lambda(), m = mu();
+  if (law == MaterialLaw::NeoHookean) {
+    const double J = F.determinant();
+    if (!(J > 0)) throw DataError("neo-hookean: det F <= 0 (an element is inverted by the deformation)");
+    // Plane strain: C33 = 1 adds 1 to tr C and to the 3 subtracted, so tr C - Dim either way.
+    const double lnJ = std::log(J);
+    return 0.5 * m * ((F.transpose() * F).trace() - Dim) - m * lnJ + 0.5 * l * lnJ * lnJ;
+  }
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (F + F.transpose()) - I)
+                                                     : Tensor(0.5 * (F.transpose() * F - I));
+  return 0.5 * l * E.trace() * E.trace() + m * E.squaredNorm();
+}
+
+template double Material::energy<2>(const Eigen::Matrix2d&) const;
+template double Material::energy<3>(const Eigen::Matrix3d&) const;
 template void Material::evaluate<2>(const Eigen::Matrix2d&, Eigen::Matrix2d&, Eigen::Matrix3d&) const;
 template void Material::evaluate<3>(const Eigen::Matrix3d&, Eigen::Matrix3d&, Eigen::Matrix<double, 6, 6>&) const;
 

@@ -31,6 +31,11 @@ struct Material {
   void evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<double, Dim, Dim>& S,
                 Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const;
 
+  /// The strain energy density Ψ(F) [J/m³] whose derivative evaluate() gives (S = ∂Ψ/∂E);
+  /// plane strain in 2D. Throws DataError as evaluate() does.
+  template <int Dim>
+  double energy(const Eigen::Matrix<double, Dim, Dim>& F) const;
+
   /// Throws ConfigError "<where>: ..." for E ≤ 0, ν outside (-1, 0.5), ρ < 0.
   void check(const std::string& where) const;
 };

@@ -224,6 +224,28 @@ void SolidModel::internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f,
   sumOverRanks(f);
 }
 
+double SolidModel::strainEnergy(const Eigen::VectorXd& u) const {
+  double sum = 0;
+  for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {
+    const auto& block = mesh_.cells[bi];
+    withCellKernel(block.type, [&]<int Dim, int N>() {
+      using Kernel = ElementKernel<Dim, N>;
+      typename Kernel::Nodal X, U;
+      for (int c = 0; c < block.size(); ++c) {
+        if (!mine(bi, c)) continue;
+        gather(mesh_, block, c, &u, X, &U);
+        try {
+          sum += Kernel::strainEnergy(material_, cellShapes(block.type), X, U);
+        } catch (const Error& e) {
+          failIn(mesh_, block, c, e);
+        }
+      }
+    });
+  }
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return sum;
+}
+
 void SolidModel::massMatrix(fem::SparseMatrix& M) const {
   M.setZero();
   for (std::size_t bi = 0; bi < mesh_.cells.size(); ++bi) {

@@ -113,6 +113,8 @@ public:
   /// when there is no follower load (K untouched).
   bool addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const;
   bool hasFollowerLoad() const;
+  /// The stored energy ∫ Ψ(F(u)) dV [J; J/m in 2D] (summed over the ranks).
+  double strainEnergy(const Eigen::VectorXd& u) const;
   /// Consistent mass matrix ∫ ρ0 N_a N_b dV (zeroed first).
   void massMatrix(fem::SparseMatrix& M) const;
 
