@@ -1,7 +1,8 @@
 #pragma once
 // LinearSolver backed by SuiteSparse UMFPACK (one rank, general square matrices: LU with partial
-// pivoting). For tangents that are not symmetric, e.g. with the load stiffness of follower
-// pressure whose magnitude varies over the surface.
+// pivoting), through its 64-bit interface (umfpack_dl: 10^5 dofs in 3D exhaust the 32-bit one's
+// integer workspace). For tangents that are not symmetric, e.g. with the load stiffness of
+// follower pressure whose magnitude varies over the surface.
 #include "common/fem/LinearSolver.hpp"
 
 #include <memory>
