@@ -84,6 +84,7 @@ public:
   int addSurfaceLoad(const std::string& group, SurfaceLoadKind kind, bool follower,
                      const std::vector<double>& value);
   SurfaceLoad& surfaceLoad(int index) { return loads_[index]; }
+  const SurfaceLoad& surfaceLoad(int index) const { return loads_[index]; }
   const std::vector<SurfaceLoad>& surfaceLoads() const { return loads_; }
   /// The facets of load `index`'s group as linear pieces (fem::linearPiecesOf: Line3 → 2 edges,
   /// Tri6 → 4 triangles, Quad8 → 4 triangles + 1 quad, Quad9 → 4 quads) over its `nodes`,

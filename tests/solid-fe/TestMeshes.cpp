@@ -38,6 +38,9 @@ fem::Mesh unitBox(fem::CellType type, double h) {
   group(left, 2, "left");
   group(right, 3, "right");
   group(bottom, 4, "bottom");
+  std::vector<int> all;
+  for (auto [d, tag] : boundary) all.push_back(tag);
+  group(all, 5, "boundary");
   const fem::Shape shape = fem::shapeOf(type);
   const bool quads = shape == fem::Shape::Quadrilateral || shape == fem::Shape::Hexahedron;
   gmsh::option::setNumber("Mesh.MeshSizeMax", h);

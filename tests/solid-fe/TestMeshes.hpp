@@ -8,7 +8,7 @@ namespace systole::solid::test {
 /// The unit square (dim 2) or cube (dim 3) meshed with cells of `type`, mesh size h.
 /// Triangles/tetrahedra are unstructured; quads from recombination; hexahedra transfinite with
 /// interior nodes then moved randomly by up to 0.15 h (so no cell is affine). Groups: "body",
-/// "left" (x = 0), "right" (x = 1), "bottom" (y = 0).
+/// "left" (x = 0), "right" (x = 1), "bottom" (y = 0), "boundary" (all of it).
 fem::Mesh unitBox(fem::CellType type, double h);
 
 /// The quarter annulus a ≤ r ≤ b, x, y ≥ 0 (2D), mesh size h, elements of `order` (triangles, or
