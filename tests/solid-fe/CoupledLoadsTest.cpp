@@ -3,7 +3,7 @@
 // (E = 1e6, ν = 0.3), so the stretch is homogeneous and the end stays flat.
 //  - Traction, follower (a Cauchy traction t_x = 3e5 Pa, as a fluid writes it): the reaction at
 //    x = 0 equals t × the end's CURRENT area to the Newton tolerance, which differs from t × the
-//    reference area by the lateral contraction (7 % in 2D, 13 % in 3D here);
+//    reference area by the lateral contraction (11 % in 2D, 15 % in 3D here);
 //  - Traction, dead (the scene's loads.surface traction): the reaction is t × the REFERENCE area;
 //  - Force (nodal forces, N; N/m in 2D): the reaction equals the sum of the given nodal forces
 //    to round-off, whatever the deformation;
