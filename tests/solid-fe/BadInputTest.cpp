@@ -62,3 +62,13 @@ TEST_CASE("an element inverted by the load is reported with its tag (neo-hookean
   SolidFeCase problem(settingsOf(text));
   CHECK_THROWS_AS(problem.integrator().solveStatic(1.0), DataError);
 }
+
+TEST_CASE("follower on a scene traction is a config error on the key; read-data takes Force") {
+  std::string text = scene(goodMaterial, "{group: clamp, type: fixed}");
+  CHECK(settingsOf(text + "      read-data: Force\n").readData == SurfaceLoadKind::Force);
+  CHECK_THROWS_WITH(settingsOf(text + "      read-data: Displacement\n"),
+                    Catch::Contains("read-data") && Catch::Contains("Force"));
+  text += "      loads: {surface: [{group: interface, type: traction, value: [0, -10], follower: true}]}\n";
+  CHECK_THROWS_WITH(settingsOf(text), Catch::Contains("settings.loads.surface") && Catch::Contains("follower") &&
+                                          Catch::Contains("reference area") && Catch::Contains("scene.yaml:"));
+}
