@@ -6,6 +6,7 @@
 #include "systole/Participant.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <type_traits>
 
 namespace systole::fluid {
@@ -13,9 +14,19 @@ namespace systole::fluid {
 // ns::runCoupled passes vertex ids as std::int32_t.
 static_assert(std::is_same_v<VertexID, std::int32_t>);
 
+namespace {
+// The mesh file must exist before gmsh is asked (it only logs a missing file), and --check says so.
+void requireMeshFile(const SceneParticipant& entry, const ns::FluidSceneSettings& settings) {
+  if (!settings.meshPath.empty() && !std::filesystem::is_regular_file(settings.meshPath))
+    entry.settings.child("mesh").error("no file " + settings.meshPath +
+                                       " (a relative path is taken from the scene file's directory)");
+}
+} // namespace
+
 void runNavierStokesStandalone(const std::string& scenePath, const SceneParticipant& entry,
                                const yaml::Settings& scene) {
   const auto settings = ns::FluidSceneSettings::read(entry.settings, entry.model, scenePath);
+  requireMeshFile(entry, settings);
   const double end = scene.child("time").requiredNumber("end", yaml::Range::positive());
   scene.errors().throwIfAny();
   ns::FluidRunner runner(settings);
@@ -26,6 +37,7 @@ void runNavierStokesCoupled(const std::string& scenePath, const std::string& nam
                             const SceneParticipant& entry, const yaml::Settings& scene, bool check) {
   (void)scene;
   const auto settings = ns::FluidSceneSettings::read(entry.settings, entry.model, scenePath);
+  requireMeshFile(entry, settings);
   if (settings.interfaceGroup.empty())
     entry.settings.error("a coupled navier-stokes participant needs interface: {group: NAME}");
   entry.settings.errors().throwIfAny();

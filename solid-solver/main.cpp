@@ -145,15 +145,17 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   std::vector<VertexID> ids(n);
   participant.setMeshVertices(meshName, coordinates, ids);
   // The interface's faces, for nearest-projection and pressure-to-force: its facets as linear
-  // pieces over the vertices, normals out of the solid. (2D edges: setMeshEdges, once the
-  // adapter has it.)
-  if (dim == 3) {
+  // pieces over the vertices (edges in 2D, triangles and quads in 3D), normals out of the solid.
+  {
     const solid::SurfacePieces pieces = model.surfacePieces(load);
-    std::vector<VertexID> triangles, quads;
+    std::vector<VertexID> edges, triangles, quads;
+    for (const auto& e : pieces.edges)
+      for (int v : e) edges.push_back(ids[v]);
     for (const auto& t : pieces.triangles)
       for (int v : t) triangles.push_back(ids[v]);
     for (const auto& q : pieces.quads)
       for (int v : q) quads.push_back(ids[v]);
+    if (!edges.empty()) participant.setMeshEdges(meshName, edges);
     if (!triangles.empty()) participant.setMeshTriangles(meshName, triangles);
     if (!quads.empty()) participant.setMeshQuads(meshName, quads);
   }

@@ -5,6 +5,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <set>
 #include <unordered_map>
@@ -147,6 +148,9 @@ FluidMesh convert(const std::string& source) {
 FluidMesh fromGmshModel(const std::string& sourceName) { return convert(sourceName); }
 
 FluidMesh readGmshFile(const std::string& path) {
+  // gmsh only logs a missing file and then holds an empty model.
+  if (!std::filesystem::is_regular_file(path))
+    throw ConfigError(path + ": no such mesh file");
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
   try {

@@ -102,5 +102,17 @@ TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 
   const std::string message = slurp(dir + "/b.txt");
   CHECK(message.find("time-stepp") != std::string::npos);
   CHECK(message.find("scene.yaml:") != std::string::npos);
+  // A mesh file that is not there is named on its key, with the directory paths are taken from.
+  std::string text = slurp(scene(dir, "", 0.01));
+  const std::string real = std::string(SYSTOLE_SOURCE_DIR) + "/meshes/fluid/channel.geo";
+  text.replace(text.find(real), real.size(), "../meshes/fluid/chanel.geo");
+  std::ofstream(dir + "/missing.yaml") << text;
+  CHECK(run("--scene " + dir + "/missing.yaml --participant Fluid --check", dir + "/c.txt") == 2);
+  const std::string missing = slurp(dir + "/c.txt");
+  INFO(missing);
+  CHECK(missing.find("missing.yaml:") != std::string::npos);
+  CHECK(missing.find("settings.mesh: no file") != std::string::npos);
+  CHECK(missing.find("chanel.geo (a relative path is taken from the scene file's directory)") !=
+        std::string::npos);
   std::filesystem::remove_all(dir);
 }
