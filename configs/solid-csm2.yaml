@@ -16,7 +16,7 @@ participants:
     model: solid-fe
     mesh: Solid-Interface
     settings:
-      mesh: {file: meshes/solid/turek-hron-csm.geo, order: 2, size: 0.004}
+      mesh: {file: ../meshes/solid/turek-hron-csm.geo, order: 2, size: 0.004}
       material: {law: saint-venant-kirchhoff, young-modulus: 5.6e6, poisson: 0.4, density: 1000}
       boundary:
         - {group: clamp, type: fixed}

@@ -21,7 +21,7 @@ participants:
     model: solid-fe
     mesh: Solid-Interface
     settings:
-      mesh: {file: meshes/solid/turek-hron-csm.geo, order: 2, size: 0.005}
+      mesh: {file: ../meshes/solid/turek-hron-csm.geo, order: 2, size: 0.005}
       material: {law: saint-venant-kirchhoff, young-modulus: 1.4e6, poisson: 0.4, density: 1000}
       boundary:
         - {group: clamp, type: fixed}

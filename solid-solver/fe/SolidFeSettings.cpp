@@ -3,6 +3,8 @@
 #include "common/Error.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 
+#include <filesystem>
+
 namespace systole::solid {
 namespace {
 
@@ -88,7 +90,15 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
   }
   const Settings& s = entry.settings;
   const Settings mesh = s.required("mesh");
-  r.meshFile = mesh.requiredString("file");
+  // Relative to the scene file, as the fluid's mesh: a scene runs from any directory.
+  const std::string file = mesh.requiredString("file");
+  const std::filesystem::path base = std::filesystem::path(scene.file()).parent_path();
+  r.meshFile = file.empty() || std::filesystem::path(file).is_absolute()
+                   ? file
+                   : (base / file).lexically_normal().string();
+  if (!file.empty() && !std::filesystem::is_regular_file(r.meshFile))
+    mesh.child("file").error("no file " + r.meshFile + " (a relative path is taken from the scene "
+                             "file's directory)");
   r.meshOrder = static_cast<int>(mesh.integer("order", 1, Range::between(1, 2)));
   r.meshSize = mesh.number("size", 0.0, Range::nonNegative());
   mesh.finish();

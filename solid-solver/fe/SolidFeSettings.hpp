@@ -2,7 +2,7 @@
 // The `settings:` of a participant with model solid-fe, read and checked in one place:
 //
 //   settings:
-//     mesh: {file: meshes/solid/x.geo, order: 2, size: 0.004}   # .msh read as is; .geo meshed
+//     mesh: {file: ../meshes/solid/x.geo, order: 2, size: 0.004}   # .msh read as is; .geo meshed
 //     material: {law: saint-venant-kirchhoff, young-modulus: 1.4e6, poisson: 0.4, density: 1000}
 //     boundary: [{group: clamp, type: fixed}, {group: sym, type: symmetry}]
 //     loads:
@@ -27,7 +27,8 @@
 // per DEFORMED area, ∫ N t da (what a fluid writes); Force [N; N/m in 2D] as nodal forces added
 // to f_ext as they are (what a conservative mapping or convert: pressure-to-force delivers).
 //
-// Paths are relative to the directory the solver runs in (the repository root for scripts/run).
+// The mesh path is relative to the scene file's directory (as the fluid's); output.dir to the
+// directory the solver runs in (the repository root for scripts/run).
 #include "common/fem/LinearSolver.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "common/yaml/Settings.hpp"
