@@ -3,6 +3,7 @@
 #include "SceneLoaderDetail.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace systole::config::detail {
 namespace {
@@ -11,8 +12,9 @@ using yaml::Range;
 using yaml::Settings;
 
 // In the order of config::Reduction.
-const std::vector<std::string> kReductions = {"final",     "min",       "max",     "mean",
-                                              "amplitude", "frequency", "crossing"};
+const std::vector<std::string> kReductions = {"final",     "min",       "max",    "mean",
+                                              "amplitude", "frequency", "period", "time-of-max",
+                                              "time-of-min", "crossing"};
 // In the order of config::CrossingDirection.
 const std::vector<std::string> kDirections = {"up", "down", "any"};
 
@@ -83,24 +85,31 @@ void loadQuantity(const Settings& q, const OutputSettings& output,
   // "" for a missing or misspelled reduction (reported): what applies to it is then unknown.
   const std::string reduce = q.required("reduce").choice(kReductions, "");
   quantity.reduce = enumOf(kReductions, reduce, Reduction::Final);
-  const auto onlyFor = [&](const Settings& key, Reduction reduction) {
-    if (!key.present() || reduce.empty() || quantity.reduce == reduction) return true;
+  const auto onlyFor = [&](const Settings& key, Reduction reduction,
+                           std::optional<Reduction> also = std::nullopt) {
+    if (!key.present() || reduce.empty() || quantity.reduce == reduction || quantity.reduce == also)
+      return true;
     key.error("applies only to reduce: " + kReductions[static_cast<std::size_t>(reduction)] +
+              (also ? " and " + kReductions[static_cast<std::size_t>(*also)] : std::string()) +
               " (this quantity reduces by " + reduce + ")");
     return false;
   };
+  // Frequencies and times are in Hz and s whatever the values' unit.
+  const bool timeLike = quantity.reduce == Reduction::Frequency || quantity.reduce == Reduction::Period ||
+                        quantity.reduce == Reduction::TimeOfMax || quantity.reduce == Reduction::TimeOfMin;
 
   if (const Settings from = q.child("from"); from.present()) quantity.from = from.number(0.0);
   const Settings scale = q.child("scale");
-  if (scale.present() && !reduce.empty() && quantity.reduce == Reduction::Frequency) {
-    scale.error(
-        "does not apply to reduce: frequency (a frequency is in Hz whatever the values' unit)");
+  if (scale.present() && !reduce.empty() && timeLike) {
+    scale.error("does not apply to reduce: " + reduce + " (its result is in " +
+                (quantity.reduce == Reduction::Frequency ? "Hz" : "s") +
+                " whatever the values' unit)");
   } else {
     quantity.scale = scale.number(1.0);
     if (quantity.scale == 0.0) scale.error("must not be 0 (it multiplies every value)");
   }
   const Settings periods = q.child("periods");
-  if (onlyFor(periods, Reduction::Frequency))
+  if (onlyFor(periods, Reduction::Frequency, Reduction::Period))
     quantity.periods = periods.integer(1, Range::atLeast(1));
   const Settings threshold = q.child("threshold");
   if (onlyFor(threshold, Reduction::Crossing)) {

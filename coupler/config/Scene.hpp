@@ -188,13 +188,13 @@ inline std::string watchFile(const std::string& watchPoint) { return "watch-" + 
 
 /// How a quantity of interest turns a time series into one number (launcher/quantities/ has the
 /// definitions, in Reductions.hpp).
-enum class Reduction { Final, Min, Max, Mean, Amplitude, Frequency, Crossing };
+enum class Reduction { Final, Min, Max, Mean, Amplitude, Frequency, Period, TimeOfMax, TimeOfMin, Crossing };
 enum class CrossingDirection { Up, Down, Any };
 
 /// One `output.quantities:` entry: a named number the launcher computes after a run from a CSV
 /// time series in the output directory, optionally compared with a reference. SceneLoader rejects
-/// a key that does not apply to the reduction (periods: frequency only; threshold, direction:
-/// crossing only; scale: not for frequency).
+/// a key that does not apply to the reduction (periods: frequency and period only; threshold,
+/// direction: crossing only; scale: not for frequency, period, time-of-max and time-of-min).
 struct QuantitySettings {
   std::string name;   ///< [A-Za-z0-9_-]+, unique: a row of quantities.csv
   std::string file;   ///< relative to the output directory, e.g. watch-tip.csv
@@ -202,7 +202,7 @@ struct QuantitySettings {
   Reduction reduce = Reduction::Final;
   std::optional<double> from; ///< [s] only rows with time >= from are analysed; none: all
   double scale = 1.0;         ///< values are multiplied by it first (e.g. 1000: m -> mm)
-  long periods = 1;           ///< frequency: averaged over the last `periods` periods, >= 1
+  long periods = 1;           ///< frequency, period: over the last `periods` periods, >= 1
   double threshold = 0.0;     ///< crossing (required there), in scaled units
   CrossingDirection direction = CrossingDirection::Any; ///< crossing
   std::optional<double> reference; ///< expected value, in the result's unit; non-zero

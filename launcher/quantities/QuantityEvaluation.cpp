@@ -19,6 +19,9 @@ Reduced reduce(const config::QuantitySettings& q, const Series& s) {
   case Reduction::Mean: return periodicMean(s);
   case Reduction::Amplitude: return periodicAmplitude(s);
   case Reduction::Frequency: return frequency(s, q.periods);
+  case Reduction::Period: return period(s, q.periods);
+  case Reduction::TimeOfMax: return timeOfMaximum(s);
+  case Reduction::TimeOfMin: return timeOfMinimum(s);
   case Reduction::Crossing: return firstCrossing(s, q.threshold, q.direction);
   }
   return Reduced::none("unknown reduction"); // SceneLoader admits none other

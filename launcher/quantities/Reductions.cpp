@@ -10,19 +10,27 @@ namespace {
 
 const char* const kNoSamples = "no samples";
 
+struct Point {
+  double time, value;
+};
+
 // The vertex of the parabola through samples k-1, k, k+1, where k is a local extreme; the sample
 // itself at either end of the series or where its neighbours are not on one side of it.
-double refinedExtreme(const Series& s, std::size_t k, bool isMax) {
-  if (k == 0 || k + 1 >= s.size()) return s.value[k];
+Point refinedExtremePoint(const Series& s, std::size_t k, bool isMax) {
+  if (k == 0 || k + 1 >= s.size()) return {s.time[k], s.value[k]};
   const double t0 = s.time[k - 1], t1 = s.time[k], t2 = s.time[k + 1];
   const double y0 = s.value[k - 1], y1 = s.value[k], y2 = s.value[k + 1];
   const bool extreme = isMax ? (y1 >= y0 && y1 >= y2) : (y1 <= y0 && y1 <= y2);
   const double d1 = (y1 - y0) / (t1 - t0), d2 = (y2 - y1) / (t2 - t1);
   const double a = (d2 - d1) / (t2 - t0); // p(t) = y0 + d1 (t - t0) + a (t - t0)(t - t1)
-  if (!extreme || a == 0.0) return y1;
+  if (!extreme || a == 0.0) return {t1, y1};
   // Between the midpoints of the two intervals, since p' is d1 at the first and d2 at the second.
   const double t = 0.5 * (t0 + t1) - d1 / (2.0 * a);
-  return y0 + d1 * (t - t0) + a * (t - t0) * (t - t1);
+  return {t, y0 + d1 * (t - t0) + a * (t - t0) * (t - t1)};
+}
+
+double refinedExtreme(const Series& s, std::size_t k, bool isMax) {
+  return refinedExtremePoint(s, k, isMax).value;
 }
 
 struct Extremes {
@@ -86,6 +94,23 @@ Reduced frequency(const Series& s, long periods) {
   const auto n = static_cast<long>(p.crossings.size());
   if (n < periods + 1) return Reduced::none(tooFewPeriods(s, p, periods));
   return Reduced::of(static_cast<double>(periods) / (p.crossings[n - 1] - p.crossings[n - 1 - periods]));
+}
+
+Reduced period(const Series& s, long periods) {
+  const Reduced f = frequency(s, periods);
+  return f.value ? Reduced::of(1.0 / *f.value) : f;
+}
+
+Reduced timeOfMaximum(const Series& s) {
+  if (s.empty()) return Reduced::none(kNoSamples);
+  const auto k = static_cast<std::size_t>(std::max_element(s.value.begin(), s.value.end()) - s.value.begin());
+  return Reduced::of(refinedExtremePoint(s, k, true).time);
+}
+
+Reduced timeOfMinimum(const Series& s) {
+  if (s.empty()) return Reduced::none(kNoSamples);
+  const auto k = static_cast<std::size_t>(std::min_element(s.value.begin(), s.value.end()) - s.value.begin());
+  return Reduced::of(refinedExtremePoint(s, k, false).time);
 }
 
 Reduced firstCrossing(const Series& s, double threshold, config::CrossingDirection direction) {

@@ -20,6 +20,12 @@ Reduced periodicMean(const Series& series);
 Reduced periodicAmplitude(const Series& series);
 /// `periods` (>= 1) / (time spanned by the last `periods` periods) [Hz].
 Reduced frequency(const Series& series, long periods);
+/// The mean period over the last `periods` (>= 1) periods [s]: 1 / frequency.
+Reduced period(const Series& series, long periods);
+/// The time [s] of the largest (smallest) value, at the vertex of the parabola through the
+/// extreme sample and its neighbours (the sample's own time at either end of the series).
+Reduced timeOfMaximum(const Series& series);
+Reduced timeOfMinimum(const Series& series);
 /// The first time [s] the value crosses `threshold`: from strictly below to at or above it (up),
 /// from strictly above to at or below (down), either (any); interpolated linearly between the two
 /// samples.

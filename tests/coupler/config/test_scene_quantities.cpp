@@ -75,7 +75,7 @@ TEST_CASE("quantities: unknown keys and reductions get the nearest match", "[sce
         "q.yaml:13: output.quantities[0].tolerence: unknown key 'tolerence'; did you mean 'tolerance'?");
   CHECK(errorOf("    - {name: a, file: watch-tip.csv, column: c, reduce: amplitud}\n") ==
         "q.yaml:13: output.quantities[0].reduce: 'amplitud' is not one of: final, min, max, mean, amplitude, "
-        "frequency, crossing; did you mean 'amplitude'?");
+        "frequency, period, time-of-max, time-of-min, crossing; did you mean 'amplitude'?");
   CHECK(errorOf("    - {name: a, file: watch-tip.csv, column: c, reduce: crossing, threshold: 1, direction: dwon}\n") ==
         "q.yaml:13: output.quantities[0].direction: 'dwon' is not one of: up, down, any; did you mean 'down'?");
   CHECK(errorOf("  quantities-x: 1\n") ==
@@ -114,10 +114,10 @@ TEST_CASE("quantities: options that do not apply to the reduction, and their ran
                  "    - {name: h, file: watch-tip.csv, column: c, reduce: final, reference: 0}\n"
                  "    - {name: i, file: watch-tip.csv, column: c, reduce: final, scale: 0, from: soon}\n") ==
         std::vector<std::string>{
-            "q.yaml:13: output.quantities[0].periods: applies only to reduce: frequency "
+            "q.yaml:13: output.quantities[0].periods: applies only to reduce: frequency and period "
             "(this quantity reduces by mean)",
             "q.yaml:14: output.quantities[1].periods: must be >= 1, got 0",
-            "q.yaml:15: output.quantities[2].scale: does not apply to reduce: frequency (a frequency is in Hz "
+            "q.yaml:15: output.quantities[2].scale: does not apply to reduce: frequency (its result is in Hz "
             "whatever the values' unit)",
             "q.yaml:16: output.quantities[3].threshold: applies only to reduce: crossing "
             "(this quantity reduces by max)",
@@ -133,5 +133,17 @@ TEST_CASE("quantities: options that do not apply to the reduction, and their ran
   // A misspelled reduction: what applies to it is unknown, so only the reduction is reported.
   CHECK(errorOf("    - {name: a, file: watch-tip.csv, column: c, reduce: frequncy, periods: 2}\n") ==
         "q.yaml:13: output.quantities[0].reduce: 'frequncy' is not one of: final, min, max, mean, amplitude, "
-        "frequency, crossing; did you mean 'frequency'?");
+        "frequency, period, time-of-max, time-of-min, crossing; did you mean 'frequency'?");
+}
+
+TEST_CASE("quantities: period and the times of the extremes are in s whatever the values' unit",
+          "[scene][quantities]") {
+  CHECK(errorsOf("    - {name: a, file: watch-tip.csv, column: c, reduce: period, periods: 2}\n"
+                 "    - {name: b, file: watch-tip.csv, column: c, reduce: time-of-max, scale: 1000}\n"
+                 "    - {name: c, file: watch-tip.csv, column: c, reduce: time-of-min, periods: 2}\n") ==
+        std::vector<std::string>{
+            "q.yaml:14: output.quantities[1].scale: does not apply to reduce: time-of-max (its result is in s "
+            "whatever the values' unit)",
+            "q.yaml:15: output.quantities[2].periods: applies only to reduce: frequency and period "
+            "(this quantity reduces by time-of-min)"});
 }

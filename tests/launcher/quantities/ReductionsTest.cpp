@@ -117,3 +117,26 @@ TEST_CASE("tail keeps t >= from, scaled multiplies the values", "[quantities][Se
   CHECK(tail(s, -1.0).size() == 5);
   CHECK(scaled(t, 1000).value == std::vector<double>{1000.0, 2250.0, 4000.0});
 }
+
+TEST_CASE("the period is the frequency's inverse; the times of the extremes are refined like them",
+          "[quantities][Reductions]") {
+  // 2 + 0.5 sin(2 pi 1.7 t + 0.3): maxima at t = (pi/2 - 0.3) / (2 pi 1.7) + k / 1.7, minima half a
+  // period later. 20 samples per period: the parabola puts the time within ~0.1 % of a period
+  // (the plain sample time is off by up to half a sample, 2.5 %).
+  const Series s = sampled(sine(2.0, 0.5, 1.7), 1.0 / (20 * 1.7), 2.0);
+  CHECK(valueOf(period(s, 2)) == Approx(1 / 1.7).epsilon(1e-9));
+  CHECK(valueOf(period(s, 2)) == Approx(1 / valueOf(frequency(s, 2))).epsilon(1e-14));
+  const double firstMax = (M_PI / 2 - 0.3) / (2 * M_PI * 1.7);
+  // The largest sample decides which maximum: all are equal but for sampling, so any of them.
+  const double tMax = valueOf(timeOfMaximum(s));
+  const double cycles = (tMax - firstMax) * 1.7;
+  CHECK(std::abs(cycles - std::round(cycles)) < 1e-3);
+  const double tMin = valueOf(timeOfMinimum(s));
+  const double halfCycles = (tMin - firstMax) * 1.7 - 0.5;
+  CHECK(std::abs(halfCycles - std::round(halfCycles)) < 1e-3);
+  // A single peak, as the flap's first swing: its time, not a sample's.
+  const Series peak = sampled([](double t) { return 0.2 - (t - 0.7531) * (t - 0.7531); }, 0.01, 2.0);
+  CHECK(valueOf(timeOfMaximum(peak)) == Approx(0.7531).epsilon(1e-12)); // a parabola is exact
+  CHECK(noteOf(timeOfMaximum(Series{})) == "no samples");
+  CHECK(noteOf(period(sampled(sine(0, 1, 0.1), 0.1, 2.0), 1)).find("needs 2 upward crossings") != std::string::npos);
+}
