@@ -11,14 +11,15 @@
 //    preCICE-inherited name). The wall's vertices are (x_i, r0, 0) listed outlet first: the fluid
 //    lists the same x in the opposite order, so the coupler's mapping has real work to do.
 //  - solid-fe: nonlinear finite elements on a gmsh mesh (solid-solver/fe). Coupled, its vertices
-//    are the nodes of the `interface` group (in 3D also its faces, as triangles and quads with
-//    normals out of the solid); it reads settings.read-data there and writes Displacement, and
+//    are the nodes of the `interface` group (its faces too: edges in 2D, triangles and quads in
+//    3D, normals out of the solid); it reads settings.read-data there and writes Displacement, and
 //    DisplacementDelta (the change since the window's start) when an exchange carries it.
 //    read-data: Pressure [Pa] (follower, -p n da on the deformed surface), Traction [Pa] (a
 //    Cauchy traction: force per DEFORMED area, ∫ N t da, as a fluid writes it) or Force [N; N/m
 //    in 2D] (nodal forces added as they are, e.g. from convert: pressure-to-force). The scene's
 //    own loads.surface tractions stay dead loads per reference area. Implicit coupling
-//    checkpoints the full state (u, v, a, t).
+//    checkpoints the full state (u, v, a, t). Every completed window adds a row to
+//    <output dir>/interface-load.csv: the total force of the coupled load as applied.
 // --standalone runs solid-fe with the loads of its settings (participant defaults to "Solid").
 // Exit codes: 0 success, 1 run-time error (systole::Error), 2 configuration error
 // (systole::guardedMain).
@@ -134,6 +135,7 @@ void runSolidFe(const CommandLine& args, const std::string& meshName,
   // Pressure and Traction act on the deformed surface (the reference one for linear-elastic).
   const int load = model.addSurfaceLoad(settings.interfaceGroup, kind, !settings.material.geometricallyLinear(),
                                         std::vector<double>(kind == solid::SurfaceLoadKind::Pressure ? 1 : dim, 0.0));
+  problem.recordInterfaceLoad(load);
   const std::vector<int> nodes = model.surfaceLoad(load).nodes;
   const int per = model.surfaceLoad(load).valuesPerNode(dim);
   const int n = static_cast<int>(nodes.size());

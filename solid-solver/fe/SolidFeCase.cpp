@@ -93,6 +93,21 @@ void SolidFeCase::writeOutput(int index) {
     const int dim = model_->dimension();
     fields_->write(state.time, {{"displacement", dim, &u}, {"velocity", dim, &v}});
   }
+  if (interfaceLoadFile_) {
+    const Eigen::Vector3d f = model_->loadResultant(interfaceLoad_, state.u);
+    *interfaceLoadFile_ << state.time << ',' << f.x() << ',' << f.y() << ',' << f.z() << '\n' << std::flush;
+  }
+}
+
+void SolidFeCase::recordInterfaceLoad(int index) {
+  interfaceLoad_ = index;
+  if (fem::worldRank() != 0) return; // rank 0 writes the output
+  const std::string path = settings_.outputDir + "/interface-load.csv";
+  std::filesystem::create_directories(settings_.outputDir);
+  interfaceLoadFile_ = std::make_unique<std::ofstream>(path);
+  if (!*interfaceLoadFile_) throw Error(path + ": cannot create the file (is the output directory writable?)");
+  interfaceLoadFile_->precision(17);
+  *interfaceLoadFile_ << "time,fx,fy,fz\n";
 }
 
 int runStandalone(SolidFeCase& problem) {

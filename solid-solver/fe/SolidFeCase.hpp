@@ -6,6 +6,7 @@
 #include "common/fem/XdmfWriter.hpp"
 #include "solid-solver/fe/SolidFeSettings.hpp"
 
+#include <fstream>
 #include <memory>
 
 namespace systole::solid {
@@ -21,6 +22,11 @@ public:
 
   /// Writes fields (if due at this output index) and watch points for the current state.
   void writeOutput(int index);
+  /// From now on writeOutput also writes the total force of surface load `index` (the coupled
+  /// load as the solid applied it in its last solve) to <output dir>/interface-load.csv, columns
+  /// time,fx,fy,fz [N; N/m in 2D] with 17 significant digits: the other half of a force balance
+  /// against what the fluid wrote. Error when the file cannot be created.
+  void recordInterfaceLoad(int index);
 
 private:
   SolidFeSettings settings_;
@@ -28,6 +34,8 @@ private:
   std::unique_ptr<TimeIntegrator> integrator_;
   std::unique_ptr<fem::XdmfWriter> fields_;
   std::unique_ptr<fem::WatchPointWriter> watch_;
+  int interfaceLoad_ = -1;
+  std::unique_ptr<std::ofstream> interfaceLoadFile_;
 };
 
 /// Standalone run: static (load steps) or dynamic to time.end with step time.window.

@@ -271,40 +271,54 @@ void SolidModel::externalForce(const Eigen::VectorXd& u, double loadFactor, Eige
   // Gravity: ∫ ρ0 N_a g dV.
   for (int a = 0; a < mesh_.nodeCount(); ++a)
     for (int k = 0; k < dim; ++k) f[a * dim + k] = loadFactor * nodalMass_[a] * gravity_[k];
-  // Loads on the boundary, values interpolated from the group's nodes (every rank computes all).
+  for (const auto& load : loads_) addSurfaceLoadForce(load, u, loadFactor, f);
+}
+
+Eigen::Vector3d SolidModel::loadResultant(int index, const Eigen::VectorXd& u) const {
+  const int dim = dimension();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(dofCount());
+  addSurfaceLoadForce(loads_[index], u, 1.0, f);
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (int node : loads_[index].nodes)
+    for (int k = 0; k < dim; ++k) total[k] += f[node * dim + k];
+  return total;
+}
+
+// Values interpolated from the group's nodes (every rank computes all).
+void SolidModel::addSurfaceLoadForce(const SurfaceLoad& load, const Eigen::VectorXd& u, double loadFactor,
+                                     Eigen::VectorXd& f) const {
+  const int dim = dimension();
+  const int per = load.valuesPerNode(dim);
+  if (load.kind == SurfaceLoadKind::Force) {
+    for (std::size_t i = 0; i < load.nodes.size(); ++i)
+      for (int k = 0; k < dim; ++k) f[load.nodes[i] * dim + k] += loadFactor * load.values[i * per + k];
+    return;
+  }
   FacetNodal x;
-  for (const auto& load : loads_) {
-    const int per = load.valuesPerNode(dim);
-    if (load.kind == SurfaceLoadKind::Force) {
-      for (std::size_t i = 0; i < load.nodes.size(); ++i)
-        for (int k = 0; k < dim; ++k) f[load.nodes[i] * dim + k] += loadFactor * load.values[i * per + k];
-      continue;
-    }
-    for (std::size_t b = 0; b < load.facets.size(); ++b) {
-      const auto& block = load.facets[b];
-      const auto& shapes = facetShapes(block.type);
-      const int n = block.nodesPerCell();
-      for (int c = 0; c < block.size(); ++c) {
-        facetCoordinates(mesh_, load, b, c, u, load.follower, x);
-        const int* nodes = block.cell(c);
-        const int* entries = load.entries[b].data() + static_cast<std::size_t>(c) * n;
-        for (int q = 0; q < shapes.size(); ++q) {
-          const Eigen::VectorXd& N = shapes.values[q];
-          const Eigen::Vector3d area =
-              load.signs[b][c] * shapes.rule->weights[q] * areaVector(tangents(x, shapes.gradients[q]), dim);
-          Eigen::Vector3d t = Eigen::Vector3d::Zero();
-          if (load.kind == SurfaceLoadKind::Pressure) {
-            double p = 0;
-            for (int a = 0; a < n; ++a) p += N[a] * load.values[entries[a]];
-            t = -p * area; // -p n da
-          } else {
-            for (int a = 0; a < n; ++a)
-              for (int k = 0; k < dim; ++k) t[k] += N[a] * load.values[entries[a] * per + k];
-            t *= area.norm(); // t da (follower) or t dA
-          }
+  for (std::size_t b = 0; b < load.facets.size(); ++b) {
+    const auto& block = load.facets[b];
+    const auto& shapes = facetShapes(block.type);
+    const int n = block.nodesPerCell();
+    for (int c = 0; c < block.size(); ++c) {
+      facetCoordinates(mesh_, load, b, c, u, load.follower, x);
+      const int* nodes = block.cell(c);
+      const int* entries = load.entries[b].data() + static_cast<std::size_t>(c) * n;
+      for (int q = 0; q < shapes.size(); ++q) {
+        const Eigen::VectorXd& N = shapes.values[q];
+        const Eigen::Vector3d area =
+            load.signs[b][c] * shapes.rule->weights[q] * areaVector(tangents(x, shapes.gradients[q]), dim);
+        Eigen::Vector3d t = Eigen::Vector3d::Zero();
+        if (load.kind == SurfaceLoadKind::Pressure) {
+          double p = 0;
+          for (int a = 0; a < n; ++a) p += N[a] * load.values[entries[a]];
+          t = -p * area; // -p n da
+        } else {
           for (int a = 0; a < n; ++a)
-            for (int k = 0; k < dim; ++k) f[nodes[a] * dim + k] += loadFactor * N[a] * t[k];
+            for (int k = 0; k < dim; ++k) t[k] += N[a] * load.values[entries[a] * per + k];
+          t *= area.norm(); // t da (follower) or t dA
         }
+        for (int a = 0; a < n; ++a)
+          for (int k = 0; k < dim; ++k) f[nodes[a] * dim + k] += loadFactor * N[a] * t[k];
       }
     }
   }

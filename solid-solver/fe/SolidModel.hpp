@@ -105,6 +105,9 @@ public:
   void internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f, fem::SparseMatrix* K) const;
   /// f_ext(u) × loadFactor (u matters for follower loads only). Every rank gets all of it.
   void externalForce(const Eigen::VectorXd& u, double loadFactor, Eigen::VectorXd& f) const;
+  /// The total force of surface load `index` at u [N; N/m in 2D]: the sum of its nodal forces
+  /// (for Force, of the values given; otherwise ∫ t da, on the deformed surface for followers).
+  Eigen::Vector3d loadResultant(int index, const Eigen::VectorXd& u) const;
   /// Adds the load stiffness -∂f_ext/∂u × loadFactor of the follower loads to K (the tangent
   /// of R = f_int - f_ext). Pressure: the linearisation of -p n da on the deformed surface,
   ///   K_ab += ∫ p N_a ∂(n da)/∂x_b,  ∂(n da) = ∂x,ξ × x,η + x,ξ × ∂x,η (3D; 2D: x,ξ rotated);
@@ -120,6 +123,9 @@ public:
   void massMatrix(fem::SparseMatrix& M) const;
 
 private:
+  void addSurfaceLoadForce(const SurfaceLoad& load, const Eigen::VectorXd& u, double loadFactor,
+                           Eigen::VectorXd& f) const;
+
   fem::Mesh mesh_;
   Material material_;
   std::shared_ptr<const fem::SparsityPattern> pattern_;

@@ -95,6 +95,9 @@ TEST_CASE("coupled Traction acts per deformed area: the reaction is t times the 
     CHECK(reference == Approx(1.0).epsilon(1e-12));
     CHECK(current < 0.95 * reference); // large strain: the areas differ measurably
     CHECK(reactionX(model, u) == Approx(t * current).epsilon(1e-9));
+    // What interface-load.csv reports: the applied load's total on the deformed end.
+    CHECK(model.loadResultant(load, u).x() == Approx(t * current).epsilon(1e-12));
+    CHECK(std::abs(model.loadResultant(load, u).y()) <= 1e-12 * t);
   }
 }
 
@@ -106,6 +109,7 @@ TEST_CASE("the scene's dead traction acts per reference area") {
   const auto& u = integrator.state().u;
   CHECK(measure(model, load, u) < 0.95);
   CHECK(reactionX(model, u) == Approx(t * 1.0).epsilon(1e-9));
+  CHECK(model.loadResultant(load, u).x() == Approx(t * 1.0).epsilon(1e-12));
 }
 
 TEST_CASE("coupled Force: the reaction is the sum of the nodal forces, to round-off") {
@@ -138,6 +142,7 @@ TEST_CASE("coupled Force: the reaction is the sum of the nodal forces, to round-
               << reaction.transpose() << "\n";
     CHECK(integrator.state().u.cwiseAbs().maxCoeff() > 0.1); // large deformation
     CHECK((reaction - total).norm() <= 1e-12 * total.norm());
+    CHECK((model.loadResultant(load, integrator.state().u).head(dim) - total).norm() <= 1e-14 * total.norm());
   }
 }
 
