@@ -1,0 +1,77 @@
+#pragma once
+// A shipped scene (configs/NAME.yaml) made small for a test, without a second copy of it to keep
+// in step: the real file is loaded, the keys a test changes are set, and the result is written
+// into the test's directory. So CI runs the scene users run, on a coarser mesh and a shorter time.
+//   - `overrides`: dotted keys ("time.end", "participants.Fluid.settings.mesh") set to YAML text
+//     ("2.0", "{file: x.geo, order: 2}"); sequence elements by index ("coupling.convergence.0.relative");
+//   - mesh paths (fluid `settings.mesh`, solid `settings.mesh.file`) relative to configs/ become
+//     absolute, so the copy finds them;
+//   - output.dir becomes `dir`, and every participant's `settings.output.dir` under the scene's
+//     output dir moves with it (out/x/fluid -> DIR/fluid), so the scene's quantities find them.
+#include "Processes.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace systole::test {
+
+namespace detail {
+
+/// The node at a dotted path, created on the way (maps only; a numeric part indexes a sequence).
+inline YAML::Node nodeAt(YAML::Node root, const std::string& dotted) {
+  std::stringstream parts(dotted);
+  YAML::Node node = root;
+  for (std::string part; std::getline(parts, part, '.');) {
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    if (index && node.IsSequence()) {
+      REQUIRE(std::stoul(part) < node.size());
+      node.reset(node[std::stoul(part)]);
+    } else {
+      node.reset(node[part]);
+    }
+  }
+  return node;
+}
+
+inline std::string absoluteFrom(const std::filesystem::path& base, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (base / path).lexically_normal().string();
+}
+
+} // namespace detail
+
+inline std::string sceneVariant(const std::string& name, const std::string& dir,
+                                const std::vector<std::pair<std::string, std::string>>& overrides) {
+  const std::filesystem::path configs = source("configs");
+  YAML::Node scene = YAML::LoadFile((configs / (name + ".yaml")).string());
+  const std::string outDir = scene["output"]["dir"].as<std::string>();
+  for (auto participant : scene["participants"]) {
+    YAML::Node settings = participant.second["settings"];
+    if (!settings) continue;
+    if (settings["mesh"] && settings["mesh"].IsScalar())
+      settings["mesh"] = detail::absoluteFrom(configs, settings["mesh"].as<std::string>());
+    if (settings["mesh"] && settings["mesh"].IsMap() && settings["mesh"]["file"])
+      settings["mesh"]["file"] = detail::absoluteFrom(configs, settings["mesh"]["file"].as<std::string>());
+    if (settings["output"] && settings["output"]["dir"]) {
+      const std::string own = settings["output"]["dir"].as<std::string>();
+      const std::string relative = std::filesystem::path(own).lexically_relative(outDir).string();
+      REQUIRE(relative.rfind("..", 0) != 0); // under the scene's output dir
+      settings["output"]["dir"] = (std::filesystem::path(dir) / relative).lexically_normal().string();
+    }
+  }
+  scene["output"]["dir"] = dir;
+  for (const auto& [key, value] : overrides) detail::nodeAt(scene, key) = YAML::Load(value);
+  const std::string path = dir + "/" + name + ".yaml";
+  std::ofstream out(path);
+  out << YAML::Dump(scene) << '\n';
+  REQUIRE(out);
+  return path;
+}
+
+} // namespace systole::test
