@@ -11,6 +11,7 @@
 #include "../support/Csv.hpp"
 #include "support/SceneVariant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -151,4 +152,39 @@ TEST_CASE("fsi: turek-hron-fsi2, coarse, first windows: converges, forces balanc
   std::cout << summaryOf(run);
   CHECK(meanIterations(out, 25) <= 7.0);
   checkForceBalance(out);
+}
+
+TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations, peak within 15 %, "
+          "no wiggles", "[integration][fsi]") {
+  // The scene's own mesh (it is coarse already) to t = 1 s: past the tip's first peak (0.1991 m
+  // at 0.75 s in the preCICE + OpenFOAM + deal.II reference).
+  const std::string out = freshDir("fsi-perpendicular-flap");
+  const std::string scene = sceneVariant("perpendicular-flap", out,
+                                         {{"time.end", "1.0"},
+                                          {"participants.Fluid.settings.output.every", "0"},
+                                          {"participants.Solid.settings.output.fields-every", "0"},
+                                          {"output.quantities.0.tolerance", "0.15"},
+                                          {"output.quantities.1.tolerance", "0.15"}});
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  std::cout << summaryOf(run);
+  CHECK(meanIterations(out, 100) <= 2.5); // 2.0 measured
+  const auto q = readQuantities(out + "/quantities.csv");
+  for (const char* name : {"tip-peak", "tip-peak-time"}) {
+    INFO(name << " = " << q.at(name).value << " against " << q.at(name).reference);
+    CHECK(q.at(name).pass);
+  }
+  // No wiggles: the tip rises to its one maximum and falls after it, sample by sample. With
+  // Newmark the flap's 10 and 22 Hz modes, rung by the sudden start, put three maxima near the
+  // peak (0.69, 0.71, 0.73 s) and steps on both flanks.
+  const auto tip = readCsv(out + "/watch-tip.csv");
+  const auto& ux = tip.at("Displacement_x");
+  const auto peak = static_cast<std::size_t>(std::max_element(ux.begin(), ux.end()) - ux.begin());
+  std::size_t turns = 0;
+  for (std::size_t i = 1; i < ux.size(); ++i)
+    if ((i <= peak) != (ux[i] > ux[i - 1])) ++turns;
+  CHECK(turns == 0);
+  CHECK(peak > 0);
+  CHECK(peak + 1 < ux.size());
 }
