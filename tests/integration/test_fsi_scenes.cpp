@@ -188,3 +188,37 @@ TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations
   CHECK(peak > 0);
   CHECK(peak + 1 < ux.size());
 }
+
+// --- label long: the scenes as shipped, their own tolerances (the targets) -------------------
+
+TEST_CASE("fsi: turek-hron-fsi1 as shipped: uy and drag within 1 %, lift within 3 %", "[.long][fsi]") {
+  const std::string out = freshDir("fsi-long-turek-hron-fsi1");
+  const std::string scene = sceneVariant("turek-hron-fsi1", out, {});
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 7000);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  std::cout << summaryOf(run);
+  CHECK(meanIterations(out, 200) <= 5.0);
+  const auto q = readQuantities(out + "/quantities.csv");
+  for (const char* name : {"uy", "drag", "lift"}) {
+    INFO(name << " = " << q.at(name).value << " against " << q.at(name).reference);
+    CHECK(q.at(name).pass);
+  }
+  checkForceBalance(out);
+}
+
+TEST_CASE("fsi: perpendicular-flap as shipped: peak, its time and the period against preCICE's run, "
+          "at most 2 iterations per window", "[.long][fsi]") {
+  const std::string out = freshDir("fsi-long-perpendicular-flap");
+  const std::string scene = sceneVariant("perpendicular-flap", out, {});
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 3600);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  std::cout << summaryOf(run);
+  CHECK(meanIterations(out, 500) <= 2.0);
+  const auto q = readQuantities(out + "/quantities.csv");
+  for (const char* name : {"tip-peak", "tip-peak-time", "tip-period"}) {
+    INFO(name << " = " << q.at(name).value << " against " << q.at(name).reference);
+    CHECK(q.at(name).pass);
+  }
+}
