@@ -25,6 +25,7 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
   double norm = R.norm();
   double reference = std::max({loadNorm, norm, scale, 1e-300});
   result.residuals.push_back(norm);
+  result.reference = reference;
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
     solver.solve(-R, du);
     // Line search on the energy along du (the system is conservative but for follower loads):
@@ -53,6 +54,7 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
     u.swap(trial);
     R.swap(trialR);
     reference = std::max(reference, scale);
+    result.reference = reference;
     const double previous = norm, increment = step * du.norm();
     norm = R.norm();
     result.iterations = iteration;

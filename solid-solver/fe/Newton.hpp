@@ -49,6 +49,7 @@ struct NewtonResult {
   int iterations = 0;
   int factorizations = 0; ///< tangents assembled and factored
   double residual = 0; ///< final ‖R‖
+  double reference = 0; ///< the force scale ‖R‖ was tested against (residual / reference: relative)
   std::vector<double> residuals; ///< ‖R‖ before the first and after each iteration
 };
 

@@ -114,6 +114,7 @@ NewtonResult TimeIntegrator::solveStaticIncrementally(int steps) {
     const NewtonResult r = solveStatic(static_cast<double>(s) / steps);
     total.iterations += r.iterations;
     total.residual = r.residual;
+    total.reference = r.reference;
     total.converged = r.converged;
     total.residuals.insert(total.residuals.end(), r.residuals.begin(), r.residuals.end());
   }

@@ -1,0 +1,161 @@
+// systole-bench-solid-flag: the cost of one solid-fe solve as a coupled run asks for it, on the
+// Turek–Hron flag (meshes/solid/turek-hron-csm.geo, Tri6, plane strain, Saint Venant–Kirchhoff
+// with the FSI2 solid: μ = 0.5e6 Pa, ν = 0.4, ρ = 1e4 kg/m³; Newmark, clamped on its arc).
+//
+//   scripts/bench solid-flag [--size H] [--dt S] [--windows N] [--solves K] [--solver cholmod|umfpack]
+//
+// In process, one thread (run with OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 to match the CSM
+// bench). Each time window is solved K times from the window's checkpoint, as implicit coupling
+// does: the follower (Cauchy) traction on `interface` converges to the window's value with a
+// relative error 1e-2, -1e-3, 1e-4, ... (the last solve exact). The traction: a drag 100 Pa in x
+// and a lift 500 Pa sin(2π 2 Hz t) (x - 0.25)/0.35 in y, ramped in over 50 ms. Timed: the wall
+// time of TimeIntegrator::step only. Then the pieces of one Newton iteration at the final state.
+// Prints both and writes --csv with
+// case,ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual.
+#include "common/fem/GmshMesh.hpp"
+#include "solid-solver/fe/TimeIntegrator.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+using namespace systole;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Mean wall time [ms] of `repeat` calls of f.
+template <class F>
+double timeOf(int repeat, F&& f) {
+  const auto start = Clock::now();
+  for (int i = 0; i < repeat; ++i) f();
+  return msSince(start) / repeat;
+}
+
+void setTraction(solid::SolidModel& model, int load, double t, double error) {
+  auto& l = model.surfaceLoad(load);
+  const double ramp = std::min(1.0, t / 0.05);
+  const double lift = 500 * std::sin(2 * std::numbers::pi * 2 * t);
+  for (std::size_t i = 0; i < l.nodes.size(); ++i) {
+    const double x = model.mesh().point(l.nodes[i])[0];
+    const double wobble = 1 + error * std::cos(40 * x); // the coupling's error, not uniform
+    l.values[2 * i] = ramp * wobble * 100;
+    l.values[2 * i + 1] = ramp * wobble * lift * (x - 0.25) / 0.35;
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  double h = 0.005, dt = 1e-3;
+  int windows = 100, solves = 4;
+  std::string csvPath = "out/bench/solid-flag.csv", solverKind = "cholmod";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool value = i + 1 < argc;
+    if (arg == "--csv" && value) csvPath = argv[++i];
+    else if (arg == "--size" && value) h = std::stod(argv[++i]);
+    else if (arg == "--dt" && value) dt = std::stod(argv[++i]);
+    else if (arg == "--windows" && value) windows = std::stoi(argv[++i]);
+    else if (arg == "--solves" && value) solves = std::stoi(argv[++i]);
+    else if (arg == "--solver" && value) solverKind = argv[++i];
+    else {
+      std::cerr << "systole-bench-solid-flag: unknown argument '" << arg
+                << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--solver cholmod|umfpack]\n";
+      return 2;
+    }
+  }
+  try {
+    const double mu = 0.5e6, nu = 0.4;
+    solid::SolidModel model(
+        fem::generateGmshMesh(SYSTOLE_SOURCE_DIR "/meshes/solid/turek-hron-csm.geo", 2, h),
+        {solid::MaterialLaw::StVenantKirchhoff, 2 * mu * (1 + nu), nu, 1e4});
+    model.fixGroup("clamp", 0, 0.0);
+    model.fixGroup("clamp", 1, 0.0);
+    const int load = model.addSurfaceLoad("interface", solid::SurfaceLoadKind::Traction, true, {0.0, 0.0});
+    solid::IntegratorSettings settings;
+    settings.scheme = solid::TimeScheme::Newmark;
+    settings.linearSolver.kind = solverKind;
+    settings.loadStiffness = solid::loadStiffnessFromName("auto", solverKind);
+    solid::TimeIntegrator integrator(model, settings);
+
+    long iterations = 0, factorizations = 0, count = 0;
+    double solveMs = 0, worst = 0;
+    for (int n = 0; n < windows; ++n) {
+      const solid::SolidState checkpoint = integrator.state();
+      for (int k = 0; k < solves; ++k) {
+        integrator.restore(checkpoint);
+        const double error = k + 1 == solves ? 0.0 : (k % 2 ? -1 : 1) * 1e-2 * std::pow(10.0, -k);
+        setTraction(model, load, checkpoint.time + dt, error);
+        const auto start = Clock::now();
+        const solid::NewtonResult r = integrator.step(dt);
+        solveMs += msSince(start);
+        iterations += r.iterations;
+        factorizations += r.factorizations;
+        worst = std::max(worst, r.residual / r.reference);
+        ++count;
+      }
+    }
+    const int tip = fem::nearestNode(model.mesh(), {0.6, 0.2, 0});
+    const std::string name = "flag-tri6-" + std::to_string(model.dofCount()) + "dof-" + solverKind;
+    std::printf("solid flag benchmark: %d nodes, %d DOF, dt = %g s, %d windows x %d solves; tip at t = %g: "
+                "(%.6e, %.6e) m\n",
+                model.mesh().nodeCount(), model.dofCount(), dt, windows, solves, integrator.state().time,
+                integrator.state().u[2 * tip], integrator.state().u[2 * tip + 1]);
+    std::printf("%-28s %12s %14s %16s %8s %14s\n", "case", "ms/solve", "newton/solve", "factor/solve", "solves",
+                "max |R|/ref");
+    std::printf("%-28s %12.3f %14.3f %16.3f %8ld %14.2e\n", name.c_str(), solveMs / count,
+                double(iterations) / count, double(factorizations) / count, count, worst);
+
+    // The pieces of one Newton iteration at the final state (the tangent as the step forms it,
+    // without inertia: the costs are the same).
+    const Eigen::VectorXd u = integrator.state().u;
+    Eigen::VectorXd f, y;
+    fem::SparseMatrix K(model.pattern()), M(model.pattern());
+    auto solver = fem::makeLinearSolver(settings.linearSolver);
+    const double withK = timeOf(20, [&] { model.internalForce(u, f, &K); });
+    const double withoutK = timeOf(50, [&] { model.internalForce(u, f, nullptr); });
+    const double external = timeOf(50, [&] { model.externalForce(u, 1.0, f); });
+    const double loadK = timeOf(20, [&] { model.addLoadStiffness(u, 1.0, K); K.symmetrize(); });
+    model.massMatrix(M);
+    const double multiply = timeOf(50, [&] { M.multiply(u, y); });
+    model.internalForce(u, f, &K);
+    for (std::size_t i = 0; i < K.values().size(); ++i) K.values()[i] += 4 / (dt * dt) * M.values()[i];
+    K.constrain(model.fixed());
+    solver->setOperator(K); // the symbolic analysis, once
+    const double factor = timeOf(20, [&] { solver->setOperator(K); });
+    const double backSubstitute = timeOf(50, [&] { solver->solve(f, y); });
+    const double massMs = timeOf(20, [&] { model.massMatrix(M); });
+    std::printf("\none Newton iteration's pieces [ms]: internal force + tangent %.3f, internal force "
+                "alone %.3f, external force %.3f, load stiffness + symmetrize %.3f, M a %.3f, "
+                "factorization %.3f, back-substitution %.3f (mass matrix %.3f, once)\n",
+                withK, withoutK, external, loadK, multiply, factor, backSubstitute, massMs);
+
+    std::filesystem::create_directories(std::filesystem::path(csvPath).parent_path());
+    std::ofstream csv(csvPath);
+    if (!csv) throw std::runtime_error(csvPath + ": cannot create");
+    csv << "case,ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual\n"
+        << name << "," << solveMs / count << "," << double(iterations) / count << ","
+        << double(factorizations) / count << "," << count << "," << worst << "\n";
+    std::printf("CSV: %s\n", csvPath.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "systole-bench-solid-flag: " << e.what() << "\n";
+    return 1;
+  } catch (const std::string& e) { // gmsh 4.8 throws std::string
+    std::cerr << "systole-bench-solid-flag: gmsh: " << e << "\n";
+    return 1;
+  }
+}
