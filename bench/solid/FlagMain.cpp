@@ -2,17 +2,20 @@
 // Turek–Hron flag (meshes/solid/turek-hron-csm.geo, Tri6, plane strain, Saint Venant–Kirchhoff
 // with the FSI2 solid: μ = 0.5e6 Pa, ν = 0.4, ρ = 1e4 kg/m³; Newmark, clamped on its arc).
 //
-//   scripts/bench solid-flag [--size H] [--dt S] [--windows N] [--solves K] [--solver cholmod|umfpack]
+//   scripts/bench solid-flag [--size H] [--dt S] [--windows N] [--solves K] [--lift PA]
+//                            [--solver cholmod|umfpack]
 //
 // In process, one thread (run with OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 to match the CSM
 // bench). Each time window is solved K times from the window's checkpoint, as implicit coupling
 // does: the follower (Cauchy) traction on `interface` converges to the window's value with a
-// relative error 1e-2, -1e-3, 1e-4, ... (the last solve exact). The traction: a drag 100 Pa in x
-// and a lift 500 Pa sin(2π 2 Hz t) (x - 0.25)/0.35 in y, ramped in over 50 ms. Timed: the wall
+// relative error 1e-2, -1e-3, 1e-4, ... (the last solve exact). The traction: a drag L/5 in x
+// and a lift L sin(2π 2 Hz t) (x - 0.25)/0.35 in y, ramped in over 50 ms; L = --lift, 500 Pa
+// (FSI2-like; FSI1's loads are about 1 Pa, where round-off in the residual shows). Timed: the wall
 // time of TimeIntegrator::step only. Then the pieces of one Newton iteration at the final state.
 // Prints both and writes --csv with
 // case,ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual.
 #include "common/fem/GmshMesh.hpp"
+#include "common/fem/WatchPoints.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
 
 #include <gmsh.h>
@@ -44,14 +47,14 @@ double timeOf(int repeat, F&& f) {
   return msSince(start) / repeat;
 }
 
-void setTraction(solid::SolidModel& model, int load, double t, double error) {
+void setTraction(solid::SolidModel& model, int load, double lift0, double t, double error) {
   auto& l = model.surfaceLoad(load);
   const double ramp = std::min(1.0, t / 0.05);
-  const double lift = 500 * std::sin(2 * std::numbers::pi * 2 * t);
+  const double lift = lift0 * std::sin(2 * std::numbers::pi * 2 * t);
   for (std::size_t i = 0; i < l.nodes.size(); ++i) {
     const double x = model.mesh().point(l.nodes[i])[0];
     const double wobble = 1 + error * std::cos(40 * x); // the coupling's error, not uniform
-    l.values[2 * i] = ramp * wobble * 100;
+    l.values[2 * i] = ramp * wobble * lift0 / 5;
     l.values[2 * i + 1] = ramp * wobble * lift * (x - 0.25) / 0.35;
   }
 }
@@ -59,7 +62,7 @@ void setTraction(solid::SolidModel& model, int load, double t, double error) {
 } // namespace
 
 int main(int argc, char** argv) {
-  double h = 0.005, dt = 1e-3;
+  double h = 0.005, dt = 1e-3, lift = 500;
   int windows = 100, solves = 4;
   std::string csvPath = "out/bench/solid-flag.csv", solverKind = "cholmod";
   for (int i = 1; i < argc; ++i) {
@@ -69,11 +72,12 @@ int main(int argc, char** argv) {
     else if (arg == "--size" && value) h = std::stod(argv[++i]);
     else if (arg == "--dt" && value) dt = std::stod(argv[++i]);
     else if (arg == "--windows" && value) windows = std::stoi(argv[++i]);
+    else if (arg == "--lift" && value) lift = std::stod(argv[++i]);
     else if (arg == "--solves" && value) solves = std::stoi(argv[++i]);
     else if (arg == "--solver" && value) solverKind = argv[++i];
     else {
       std::cerr << "systole-bench-solid-flag: unknown argument '" << arg
-                << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--solver cholmod|umfpack]\n";
+                << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--lift PA] [--solver cholmod|umfpack]\n";
       return 2;
     }
   }
@@ -98,7 +102,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < solves; ++k) {
         integrator.restore(checkpoint);
         const double error = k + 1 == solves ? 0.0 : (k % 2 ? -1 : 1) * 1e-2 * std::pow(10.0, -k);
-        setTraction(model, load, checkpoint.time + dt, error);
+        setTraction(model, load, lift, checkpoint.time + dt, error);
         const auto start = Clock::now();
         const solid::NewtonResult r = integrator.step(dt);
         solveMs += msSince(start);
