@@ -47,8 +47,9 @@ struct ElementKernel {
     Eigen::Matrix<double, voigt, 1> Sv;
     for (int q = 0; q < shapes.size(); ++q) {
       const double dV = gradients(shapes, q, X, G);
-      const Tensor F = Tensor::Identity() + U.transpose() * G; // F_iJ = δ + u_i,J
-      material.evaluate<Dim>(F, S, D);
+      const Tensor H = U.transpose() * G; // H_iJ = u_i,J; the material takes H, not F = I + H
+      const Tensor F = Tensor::Identity() + H;
+      material.evaluate<Dim>(H, S, D);
       // Kinematics: B maps nodal increments to Voigt strain increments δE (δε when linear).
       const Tensor Fk = linear ? Tensor::Identity() : F;
       for (int I = 0; I < voigt; ++I) {
@@ -78,7 +79,7 @@ struct ElementKernel {
     double sum = 0;
     for (int q = 0; q < shapes.size(); ++q) {
       const double dV = gradients(shapes, q, X, G);
-      sum += dV * material.energy<Dim>(Tensor(Tensor::Identity() + U.transpose() * G));
+      sum += dV * material.energy<Dim>(Tensor(U.transpose() * G));
     }
     return sum;
   }

@@ -15,8 +15,32 @@ std::pair<int, int> voigtPair(int dim, int I) {
   return dim == 2 ? pairs2[I] : pairs3[I];
 }
 
+namespace {
+
+// det F - 1 of F = I + H without forming F (the same cancellation as in E).
 template <int Dim>
-void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<double, Dim, Dim>& S,
+double detMinusOne(const Eigen::Matrix<double, Dim, Dim>& H) {
+  if constexpr (Dim == 2) return H.trace() + H.determinant();
+  const double t = H.trace();
+  return t + 0.5 * (t * t - (H * H).trace()) + H.determinant();
+}
+
+// ln J of F = I + H; throws DataError for J <= 0 (an inverted element).
+template <int Dim>
+double logJacobian(const Eigen::Matrix<double, Dim, Dim>& H) {
+  const double Jm1 = detMinusOne<Dim>(H);
+  if (!(Jm1 > -1)) {
+    std::ostringstream message;
+    message << "neo-hookean: det F = " << 1 + Jm1 << " <= 0 (an element is inverted by the deformation)";
+    throw DataError(message.str());
+  }
+  return std::log1p(Jm1);
+}
+
+} // namespace
+
+template <int Dim>
+void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& H, Eigen::Matrix<double, Dim, Dim>& S,
                         Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const {
   using Tensor = Eigen::Matrix<double, Dim, Dim>;
   const Tensor I = Tensor::Identity();
@@ -31,22 +55,16 @@ void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<
       }
   };
   if (law == MaterialLaw::NeoHookean) {
-    const double J = F.determinant();
-    if (!(J > 0)) {
-      std::ostringstream message;
-      message << "neo-hookean: det F = " << J << " <= 0 (an element is inverted by the deformation)";
-      throw DataError(message.str());
-    }
-    const Tensor Cinv = (F.transpose() * F).inverse();
-    const double lnJ = std::log(J);
-    S = m * (I - Cinv) + l * lnJ * Cinv;
+    const double lnJ = logJacobian<Dim>(H);
+    const Tensor E = greenLagrange<Dim>(H);
+    const Tensor Cinv = (I + 2 * E).inverse();
+    S = Cinv * (2 * m * E + l * lnJ * I); // μ(I - C⁻¹) + λ ln J C⁻¹, I - C⁻¹ = C⁻¹ 2E
     fillTangent([&](int i, int j, int k, int q) {
       return l * Cinv(i, j) * Cinv(k, q) + (m - l * lnJ) * (Cinv(i, k) * Cinv(j, q) + Cinv(i, q) * Cinv(j, k));
     });
     return;
   }
-  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (F + F.transpose()) - I)
-                                                     : Tensor(0.5 * (F.transpose() * F - I));
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
   S = l * E.trace() * I + 2 * m * E;
   fillTangent([&](int i, int j, int k, int q) {
     return l * I(i, j) * I(k, q) + m * (I(i, k) * I(j, q) + I(i, q) * I(j, k));
@@ -54,19 +72,15 @@ void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<
 }
 
 template <int Dim>
-double Material::energy(const Eigen::Matrix<double, Dim, Dim>& F) const {
+double Material::energy(const Eigen::Matrix<double, Dim, Dim>& H) const {
   using Tensor = Eigen::Matrix<double, Dim, Dim>;
-  const Tensor I = Tensor::Identity();
   const double l = lambda(), m = mu();
   if (law == MaterialLaw::NeoHookean) {
-    const double J = F.determinant();
-    if (!(J > 0)) throw DataError("neo-hookean: det F <= 0 (an element is inverted by the deformation)");
-    // Plane strain: C33 = 1 adds 1 to tr C and to the 3 subtracted, so tr C - Dim either way.
-    const double lnJ = std::log(J);
-    return 0.5 * m * ((F.transpose() * F).trace() - Dim) - m * lnJ + 0.5 * l * lnJ * lnJ;
+    // Plane strain: C33 = 1 adds 1 to tr C and to the 3 subtracted, so tr C - Dim = 2 tr E either way.
+    const double lnJ = logJacobian<Dim>(H);
+    return m * greenLagrange<Dim>(H).trace() - m * lnJ + 0.5 * l * lnJ * lnJ;
   }
-  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (F + F.transpose()) - I)
-                                                     : Tensor(0.5 * (F.transpose() * F - I));
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
   return 0.5 * l * E.trace() * E.trace() + m * E.squaredNorm();
 }
 

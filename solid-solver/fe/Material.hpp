@@ -2,10 +2,15 @@
 // Hyperelastic laws in the total Lagrangian form: second Piola–Kirchhoff stress S(F) and the
 // material tangent ℂ = ∂S/∂E in Voigt notation (engineering shear strains). In 2D the solid is
 // in plane strain: F, S, ℂ are the in-plane components (F33 = 1 makes them exact).
-//  - linear-elastic: small strain, S = λ tr(ε) I + 2με with ε = sym(F) - I (used with the
+//  - linear-elastic: small strain, S = λ tr(ε) I + 2με with ε = sym(H) (used with the
 //    linearized kinematics of SolidModel);
 //  - saint-venant-kirchhoff: S = λ tr(E) I + 2μE, E = (FᵀF - I)/2;
-//  - neo-hookean (compressible): S = μ(I - C⁻¹) + λ ln(J) C⁻¹.
+//  - neo-hookean (compressible): S = μ(I - C⁻¹) + λ ln(J) C⁻¹ = C⁻¹(2μE + λ ln(J) I).
+// The laws take the displacement gradient H = F - I, not F: E formed as (FᵀF - I)/2 subtracts 1
+// from entries 1 + O(H) and keeps only about 1e-16/|E| of a small strain's digits: a round-off
+// floor under Newton's residual, absolute (2.7e-11 N/m on the Turek-Hron flag), so small loads
+// never reach the relative tolerance (at a 1 Pa traction: 3e-10 of the force scale; from H,
+// 2e-15; tests/solid-fe/StrainRoundOffTest.cpp).
 #include <Eigen/Dense>
 
 #include <string>
@@ -24,21 +29,28 @@ struct Material {
   double mu() const { return youngModulus / (2 * (1 + poisson)); }
   bool geometricallyLinear() const { return law == MaterialLaw::LinearElastic; }
 
-  /// S and the Voigt tangent D at deformation gradient F (Dim = 2 or 3), fixed-size so the
-  /// quadrature loops never allocate. Throws DataError when det F ≤ 0 for the Neo-Hookean law (an
+  /// S and the Voigt tangent D at displacement gradient H = F - I (Dim = 2 or 3), fixed-size so
+  /// the quadrature loops never allocate. Throws DataError when det F ≤ 0 for the Neo-Hookean law (an
   /// element turned inside out).
   template <int Dim>
-  void evaluate(const Eigen::Matrix<double, Dim, Dim>& F, Eigen::Matrix<double, Dim, Dim>& S,
+  void evaluate(const Eigen::Matrix<double, Dim, Dim>& H, Eigen::Matrix<double, Dim, Dim>& S,
                 Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const;
 
-  /// The strain energy density Ψ(F) [J/m³] whose derivative evaluate() gives (S = ∂Ψ/∂E);
-  /// plane strain in 2D. Throws DataError as evaluate() does.
+  /// The strain energy density Ψ(F) [J/m³] at H = F - I whose derivative evaluate() gives
+  /// (S = ∂Ψ/∂E); plane strain in 2D. Throws DataError as evaluate() does.
   template <int Dim>
-  double energy(const Eigen::Matrix<double, Dim, Dim>& F) const;
+  double energy(const Eigen::Matrix<double, Dim, Dim>& H) const;
 
   /// Throws ConfigError "<where>: ..." for E ≤ 0, ν outside (-1, 0.5), ρ < 0.
   void check(const std::string& where) const;
 };
+
+/// The Green–Lagrange strain E = (H + Hᵀ + HᵀH)/2 of the displacement gradient H = F - I: the
+/// same as (FᵀF - I)/2 without its cancellation (accurate to round-off relative to |H| + |H|²).
+template <int Dim>
+Eigen::Matrix<double, Dim, Dim> greenLagrange(const Eigen::Matrix<double, Dim, Dim>& H) {
+  return 0.5 * (H + H.transpose() + H.transpose() * H);
+}
 
 MaterialLaw materialLawFromName(const std::string& name);
 std::string nameOf(MaterialLaw law);
