@@ -138,14 +138,15 @@ int main(int argc, char** argv) {
     model.internalForce(u, f, &K);
     for (std::size_t i = 0; i < K.values().size(); ++i) K.values()[i] += 4 / (dt * dt) * M.values()[i];
     K.constrain(model.fixed());
-    solver->setOperator(K); // the symbolic analysis, once
+    const double analyse = timeOf(1, [&] { solver->setOperator(K); }); // with the symbolic analysis
     const double factor = timeOf(20, [&] { solver->setOperator(K); });
     const double backSubstitute = timeOf(50, [&] { solver->solve(f, y); });
     const double massMs = timeOf(20, [&] { model.massMatrix(M); });
     std::printf("\none Newton iteration's pieces [ms]: internal force + tangent %.3f, internal force "
                 "alone %.3f, external force %.3f, load stiffness + symmetrize %.3f, M a %.3f, "
-                "factorization %.3f, back-substitution %.3f (mass matrix %.3f, once)\n",
-                withK, withoutK, external, loadK, multiply, factor, backSubstitute, massMs);
+                "factorization %.3f (the first, with the symbolic analysis, %.3f), back-substitution %.3f "
+                "(mass matrix %.3f, once)\n",
+                withK, withoutK, external, loadK, multiply, factor, analyse, backSubstitute, massMs);
 
     std::filesystem::create_directories(std::filesystem::path(csvPath).parent_path());
     std::ofstream csv(csvPath);
