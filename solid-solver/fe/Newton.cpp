@@ -26,6 +26,17 @@ NewtonResult solveNewton(const ResidualFunction& evaluate, Eigen::VectorXd& u,
   double reference = std::max({loadNorm, norm, scale, 1e-300});
   result.residuals.push_back(norm);
   result.reference = reference;
+  result.residual = norm;
+  // A start at the solution (a repeated coupling window with an unchanged load): the error
+  // estimate alone decides, without an iteration's line search and residual.
+  if (norm <= settings.residualTolerance * reference) {
+    solver.solve(-R, du);
+    if (du.norm() <= settings.incrementTolerance * std::max(u.norm(), 1e-300)) {
+      u += du;
+      result.converged = true;
+      return result;
+    }
+  }
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
     solver.solve(-R, du);
     // Line search on the energy along du (the system is conservative but for follower loads):

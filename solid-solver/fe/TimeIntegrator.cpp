@@ -186,9 +186,17 @@ NewtonResult TimeIntegrator::step(double dt) {
   // the mesh's stiff modes by dt: generalized-α with ρ∞ < 1 keeps such velocity (γ > 1/2) after
   // a sudden load, and the extrapolated start compressed the flag's surface cells by 17 % where
   // the solution moves them by 1e-6, making the Saint Venant-Kirchhoff tangent indefinite.
-  Eigen::VectorXd u = old.u;
-  for (int i = 0; i < model_.dofCount(); ++i)
-    if (fixed[i]) u[i] = model_.prescribed()[i];
+  // A repetition of the last step (implicit coupling: same start, same dt, a load changed by
+  // the coupling's last correction) starts from that step's solution instead.
+  const bool repeat = lastStep_ == dt && lastStart_.time == old.time && lastStart_.u.size() == old.u.size() &&
+                      lastStart_.u == old.u && lastStart_.v == old.v && lastStart_.a == old.a;
+  auto start = [&](const Eigen::VectorXd& from) {
+    Eigen::VectorXd u = from;
+    for (int i = 0; i < model_.dofCount(); ++i)
+      if (fixed[i]) u[i] = model_.prescribed()[i];
+    return u;
+  };
+  Eigen::VectorXd u = start(repeat ? lastSolution_ : old.u);
   Eigen::VectorXd probe;
   model_.externalForce(u, 1.0, probe);
   zeroFixed(fixed, probe);
@@ -196,9 +204,18 @@ NewtonResult TimeIntegrator::step(double dt) {
   // (it depends on dt through c0: same dt only); Newton refreshes it when it contracts too little.
   bool factored = tangentStep_ == dt;
   tangentStep_ = 0;
-  const NewtonResult result =
-      solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
+  NewtonResult result;
+  try {
+    result = solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
+  } catch (const DataError&) {
+    if (!repeat) throw;
+    u = start(old.u); // the last solution was a bad start for this load: the usual one
+    result = solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
+  }
   if (factored) tangentStep_ = dt;
+  lastStart_ = old;
+  lastSolution_ = u;
+  lastStep_ = dt;
   state_.a = accelerationOf(u);
   state_.v = old.v + dt * ((1 - gamma) * old.a + gamma * state_.a);
   state_.u = u;

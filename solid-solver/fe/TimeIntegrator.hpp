@@ -68,6 +68,11 @@ private:
   bool haveMass_ = false;
   double tangentStep_ = 0; ///< > 0: the solver holds the dynamic tangent of a step of this size
   SolidState state_;
+  /// The last dynamic step: the state it started from and the u it reached. Implicit coupling
+  /// repeats a window from its checkpoint with a slightly changed load: that u starts Newton.
+  SolidState lastStart_;
+  Eigen::VectorXd lastSolution_;
+  double lastStep_ = 0;
 };
 
 TimeScheme timeSchemeFromName(const std::string& name);
