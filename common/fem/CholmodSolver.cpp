@@ -21,8 +21,12 @@ struct CholmodSolver::State {
 CholmodSolver::CholmodSolver() : state_(std::make_unique<State>()) {
   cholmod_start(&state_->common);
   state_->common.print = 0;
-  // Always LL' (simplicial LDL' would silently accept indefinite matrices).
-  state_->common.supernodal = CHOLMOD_SUPERNODAL;
+  // Supernodal where it pays (CHOLMOD_AUTO: flops per nonzero of L >= 40, e.g. 3D meshes),
+  // simplicial on small 2D ones (the 3266-dof Turek-Hron flag: 2.4 ms a factorization instead of
+  // 7.6, 0.13 ms a solve instead of 0.22). Always LL' (final_ll: simplicial LDL' would silently
+  // accept indefinite matrices).
+  state_->common.supernodal = CHOLMOD_AUTO;
+  state_->common.final_ll = 1;
 }
 
 CholmodSolver::~CholmodSolver() {

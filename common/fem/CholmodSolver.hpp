@@ -1,5 +1,6 @@
 #pragma once
-// LinearSolver backed by CHOLMOD's supernodal Cholesky (one rank, symmetric positive definite).
+// LinearSolver backed by CHOLMOD's Cholesky LL' (one rank, symmetric positive definite): supernodal
+// or simplicial, as CHOLMOD finds faster for the pattern.
 #include "common/fem/LinearSolver.hpp"
 
 #include <memory>

@@ -77,6 +77,12 @@ TEST_CASE("an unknown solver kind and an indefinite matrix are clear errors") {
   for (double& v : A.values()) v = -v;
   auto solver = makeLinearSolver({"cholmod", "", 1e-8});
   CHECK_THROWS_WITH(solver->setOperator(A), Catch::Contains("not positive definite"));
+  // One negative pivot deep inside (CHOLMOD picks its simplicial factorization for this small
+  // matrix: it must be LL', which fails there, not LDL', which would accept it).
+  A = poissonMatrix();
+  A.values()[A.pattern().find(A.rows() / 2, A.rows() / 2)] = -1;
+  auto fresh = makeLinearSolver({"cholmod", "", 1e-8});
+  CHECK_THROWS_WITH(fresh->setOperator(A), Catch::Contains("not positive definite"));
 }
 
 // -Δ + 1 plus a skew part S (S_ij = -S_ji on the pattern, not symmetric as a whole).
