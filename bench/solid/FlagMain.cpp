@@ -11,9 +11,10 @@
 // relative error 1e-2, -1e-3, 1e-4, ... (the last solve exact). The traction: a drag L/5 in x
 // and a lift L sin(2π 2 Hz t) (x - 0.25)/0.35 in y, ramped in over 50 ms; L = --lift, 500 Pa
 // (FSI2-like; FSI1's loads are about 1 Pa, where round-off in the residual shows). Timed: the wall
-// time of TimeIntegrator::step only. Then the pieces of one Newton iteration at the final state.
-// Prints both and writes --csv with
-// case,ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual.
+// and CPU time of TimeIntegrator::step only (CPU time is the steadier on a shared machine), then
+// the pieces of one Newton iteration at the final state (CPU time). Prints both; writes --csv
+// with case,ms_per_solve,cpu_ms_per_solve,newton_per_solve,factorizations_per_solve,solves,
+// max_relative_residual.
 #include "common/fem/GmshMesh.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -39,12 +41,19 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Mean wall time [ms] of `repeat` calls of f.
+// Process CPU time [ms]: steadier than wall time on a shared machine (one thread here).
+double cpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+}
+
+// Mean CPU time [ms] of `repeat` calls of f.
 template <class F>
 double timeOf(int repeat, F&& f) {
-  const auto start = Clock::now();
+  const double start = cpuMs();
   for (int i = 0; i < repeat; ++i) f();
-  return msSince(start) / repeat;
+  return (cpuMs() - start) / repeat;
 }
 
 void setTraction(solid::SolidModel& model, int load, double lift0, double t, double error) {
@@ -96,7 +105,7 @@ int main(int argc, char** argv) {
     solid::TimeIntegrator integrator(model, settings);
 
     long iterations = 0, factorizations = 0, count = 0;
-    double solveMs = 0, worst = 0;
+    double solveMs = 0, solveCpuMs = 0, worst = 0;
     for (int n = 0; n < windows; ++n) {
       const solid::SolidState checkpoint = integrator.state();
       for (int k = 0; k < solves; ++k) {
@@ -104,7 +113,9 @@ int main(int argc, char** argv) {
         const double error = k + 1 == solves ? 0.0 : (k % 2 ? -1 : 1) * 1e-2 * std::pow(10.0, -k);
         setTraction(model, load, lift, checkpoint.time + dt, error);
         const auto start = Clock::now();
+        const double cpuStart = cpuMs();
         const solid::NewtonResult r = integrator.step(dt);
+        solveCpuMs += cpuMs() - cpuStart;
         solveMs += msSince(start);
         iterations += r.iterations;
         factorizations += r.factorizations;
@@ -118,10 +129,10 @@ int main(int argc, char** argv) {
                 "(%.6e, %.6e) m\n",
                 model.mesh().nodeCount(), model.dofCount(), dt, windows, solves, integrator.state().time,
                 integrator.state().u[2 * tip], integrator.state().u[2 * tip + 1]);
-    std::printf("%-28s %12s %14s %16s %8s %14s\n", "case", "ms/solve", "newton/solve", "factor/solve", "solves",
-                "max |R|/ref");
-    std::printf("%-28s %12.3f %14.3f %16.3f %8ld %14.2e\n", name.c_str(), solveMs / count,
-                double(iterations) / count, double(factorizations) / count, count, worst);
+    std::printf("%-28s %9s %9s %13s %13s %7s %12s\n", "case", "ms/solve", "cpu ms", "newton/solve",
+                "factor/solve", "solves", "max |R|/ref");
+    std::printf("%-28s %9.3f %9.3f %13.3f %13.3f %7ld %12.2e\n", name.c_str(), solveMs / count,
+                solveCpuMs / count, double(iterations) / count, double(factorizations) / count, count, worst);
 
     // The pieces of one Newton iteration at the final state (the tangent as the step forms it,
     // without inertia: the costs are the same).
@@ -142,7 +153,7 @@ int main(int argc, char** argv) {
     const double factor = timeOf(20, [&] { solver->setOperator(K); });
     const double backSubstitute = timeOf(50, [&] { solver->solve(f, y); });
     const double massMs = timeOf(20, [&] { model.massMatrix(M); });
-    std::printf("\none Newton iteration's pieces [ms]: internal force + tangent %.3f, internal force "
+    std::printf("\none Newton iteration's pieces [cpu ms]: internal force + tangent %.3f, internal force "
                 "alone %.3f, external force %.3f, load stiffness + symmetrize %.3f, M a %.3f, "
                 "factorization %.3f (the first, with the symbolic analysis, %.3f), back-substitution %.3f "
                 "(mass matrix %.3f, once)\n",
@@ -151,8 +162,8 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(std::filesystem::path(csvPath).parent_path());
     std::ofstream csv(csvPath);
     if (!csv) throw std::runtime_error(csvPath + ": cannot create");
-    csv << "case,ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual\n"
-        << name << "," << solveMs / count << "," << double(iterations) / count << ","
+    csv << "case,ms_per_solve,cpu_ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual\n"
+        << name << "," << solveMs / count << "," << solveCpuMs / count << "," << double(iterations) / count << ","
         << double(factorizations) / count << "," << count << "," << worst << "\n";
     std::printf("CSV: %s\n", csvPath.c_str());
     return 0;
