@@ -45,13 +45,18 @@ struct ElementKernel {
     Eigen::Matrix<double, voigt, voigt> D;
     Eigen::Matrix<double, voigt, dofs> B;
     Eigen::Matrix<double, voigt, 1> Sv;
+    Nodal fNodal = Nodal::Zero(); // without K: f_a,i = ∫ (Fk S ∇N_a)_i dV, which is Bᵀ S without B
     for (int q = 0; q < shapes.size(); ++q) {
       const double dV = gradients(shapes, q, X, G);
       const Tensor H = U.transpose() * G; // H_iJ = u_i,J; the material takes H, not F = I + H
-      const Tensor F = Tensor::Identity() + H;
+      const Tensor Fk = linear ? Tensor::Identity() : Tensor(Tensor::Identity() + H);
+      if (!K) {
+        const Tensor P = Fk * (dV * material.stress<Dim>(H));
+        fNodal.noalias() += G * P.transpose();
+        continue;
+      }
       material.evaluate<Dim>(H, S, D);
       // Kinematics: B maps nodal increments to Voigt strain increments δE (δε when linear).
-      const Tensor Fk = linear ? Tensor::Identity() : F;
       for (int I = 0; I < voigt; ++I) {
         const auto [p, r] = voigtPair(Dim, I);
         Sv[I] = S(p, r);
@@ -60,7 +65,6 @@ struct ElementKernel {
             B(I, a * Dim + i) = p == r ? Fk(i, p) * G(a, p) : Fk(i, p) * G(a, r) + Fk(i, r) * G(a, p);
       }
       f.noalias() += B.transpose() * (dV * Sv);
-      if (!K) continue;
       const Eigen::Matrix<double, voigt, dofs> DB = dV * (D * B);
       K->noalias() += B.transpose().lazyProduct(DB);
       if (linear) continue;
@@ -70,6 +74,9 @@ struct ElementKernel {
         for (int b = 0; b < N; ++b)
           for (int i = 0; i < Dim; ++i) (*K)(a * Dim + i, b * Dim + i) += GSG(a, b);
     }
+    if (!K)
+      for (int a = 0; a < N; ++a)
+        for (int i = 0; i < Dim; ++i) f[a * Dim + i] = fNodal(a, i);
   }
 
   /// ∫ Ψ(F) dV of the cell.

@@ -40,6 +40,20 @@ double logJacobian(const Eigen::Matrix<double, Dim, Dim>& H) {
 } // namespace
 
 template <int Dim>
+Eigen::Matrix<double, Dim, Dim> Material::stress(const Eigen::Matrix<double, Dim, Dim>& H) const {
+  using Tensor = Eigen::Matrix<double, Dim, Dim>;
+  const Tensor I = Tensor::Identity();
+  const double l = lambda(), m = mu();
+  if (law == MaterialLaw::NeoHookean) {
+    const double lnJ = logJacobian<Dim>(H);
+    const Tensor E = greenLagrange<Dim>(H);
+    return (I + 2 * E).inverse() * (2 * m * E + l * lnJ * I); // μ(I - C⁻¹) + λ ln J C⁻¹, I - C⁻¹ = C⁻¹ 2E
+  }
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
+  return l * E.trace() * I + 2 * m * E;
+}
+
+template <int Dim>
 void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& H, Eigen::Matrix<double, Dim, Dim>& S,
                         Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const {
   using Tensor = Eigen::Matrix<double, Dim, Dim>;
@@ -54,18 +68,15 @@ void Material::evaluate(const Eigen::Matrix<double, Dim, Dim>& H, Eigen::Matrix<
         D(A, B) = C(i, j, k, q);
       }
   };
+  S = stress<Dim>(H);
   if (law == MaterialLaw::NeoHookean) {
     const double lnJ = logJacobian<Dim>(H);
-    const Tensor E = greenLagrange<Dim>(H);
-    const Tensor Cinv = (I + 2 * E).inverse();
-    S = Cinv * (2 * m * E + l * lnJ * I); // μ(I - C⁻¹) + λ ln J C⁻¹, I - C⁻¹ = C⁻¹ 2E
+    const Tensor Cinv = (I + 2 * greenLagrange<Dim>(H)).inverse();
     fillTangent([&](int i, int j, int k, int q) {
       return l * Cinv(i, j) * Cinv(k, q) + (m - l * lnJ) * (Cinv(i, k) * Cinv(j, q) + Cinv(i, q) * Cinv(j, k));
     });
     return;
   }
-  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
-  S = l * E.trace() * I + 2 * m * E;
   fillTangent([&](int i, int j, int k, int q) {
     return l * I(i, j) * I(k, q) + m * (I(i, k) * I(j, q) + I(i, q) * I(j, k));
   });
@@ -86,6 +97,8 @@ double Material::energy(const Eigen::Matrix<double, Dim, Dim>& H) const {
 
 template double Material::energy<2>(const Eigen::Matrix2d&) const;
 template double Material::energy<3>(const Eigen::Matrix3d&) const;
+template Eigen::Matrix2d Material::stress<2>(const Eigen::Matrix2d&) const;
+template Eigen::Matrix3d Material::stress<3>(const Eigen::Matrix3d&) const;
 template void Material::evaluate<2>(const Eigen::Matrix2d&, Eigen::Matrix2d&, Eigen::Matrix3d&) const;
 template void Material::evaluate<3>(const Eigen::Matrix3d&, Eigen::Matrix3d&, Eigen::Matrix<double, 6, 6>&) const;
 

@@ -36,6 +36,10 @@ struct Material {
   void evaluate(const Eigen::Matrix<double, Dim, Dim>& H, Eigen::Matrix<double, Dim, Dim>& S,
                 Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const;
 
+  /// S alone, as evaluate() gives it: what a residual needs (the tangent costs more than S).
+  template <int Dim>
+  Eigen::Matrix<double, Dim, Dim> stress(const Eigen::Matrix<double, Dim, Dim>& H) const;
+
   /// The strain energy density Ψ(F) [J/m³] at H = F - I whose derivative evaluate() gives
   /// (S = ∂Ψ/∂E); plane strain in 2D. Throws DataError as evaluate() does.
   template <int Dim>
