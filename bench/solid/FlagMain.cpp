@@ -3,7 +3,7 @@
 // with the FSI2 solid: μ = 0.5e6 Pa, ν = 0.4, ρ = 1e4 kg/m³; Newmark, clamped on its arc).
 //
 //   scripts/bench solid-flag [--size H] [--dt S] [--windows N] [--solves K] [--lift PA]
-//                            [--solver cholmod|umfpack]
+//                            [--solver cholmod|umfpack] [--tangent-reuse R (newton's, default 0.1)]
 //
 // In process, one thread (run with OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 to match the CSM
 // bench). Each time window is solved K times from the window's checkpoint, as implicit coupling
@@ -71,7 +71,7 @@ void setTraction(solid::SolidModel& model, int load, double lift0, double t, dou
 } // namespace
 
 int main(int argc, char** argv) {
-  double h = 0.005, dt = 1e-3, lift = 500;
+  double h = 0.005, dt = 1e-3, lift = 500, tangentReuse = solid::NewtonSettings{}.tangentReuse;
   int windows = 100, solves = 4;
   std::string csvPath = "out/bench/solid-flag.csv", solverKind = "cholmod";
   for (int i = 1; i < argc; ++i) {
@@ -84,9 +84,10 @@ int main(int argc, char** argv) {
     else if (arg == "--lift" && value) lift = std::stod(argv[++i]);
     else if (arg == "--solves" && value) solves = std::stoi(argv[++i]);
     else if (arg == "--solver" && value) solverKind = argv[++i];
+    else if (arg == "--tangent-reuse" && value) tangentReuse = std::stod(argv[++i]);
     else {
       std::cerr << "systole-bench-solid-flag: unknown argument '" << arg
-                << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--lift PA] [--solver cholmod|umfpack]\n";
+                << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--lift PA] [--solver cholmod|umfpack] [--tangent-reuse R]\n";
       return 2;
     }
   }
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
     solid::IntegratorSettings settings;
     settings.scheme = solid::TimeScheme::Newmark;
     settings.linearSolver.kind = solverKind;
+    settings.newton.tangentReuse = tangentReuse;
     settings.loadStiffness = solid::loadStiffnessFromName("auto", solverKind);
     solid::TimeIntegrator integrator(model, settings);
 

@@ -13,7 +13,8 @@
 // the correction the factored tangent gives for its residual (one back-substitution, then
 // applied). The increment just taken would measure the previous iterate's error, one iteration
 // late under quadratic convergence. Also converged at the round-off floor: the increment at
-// 1e-13 ‖u‖ or ‖R‖ at 1e-14 · reference.
+// 1e-13 ‖u‖ or ‖R‖ at 1e-14 · reference. A start that passes both tests returns after that one
+// back-substitution, with 0 iterations (a coupling window repeated with an unchanged load).
 //
 // The tangent: assembled and factored at the start (unless `factored` says the solver already
 // holds one, e.g. from the last time step) and again after any iteration that reduced ‖R‖ by

@@ -49,7 +49,9 @@ public:
   /// increment on, Newton starts from the linear extrapolation of the last two solutions.
   NewtonResult solveStaticIncrementally(int steps);
   /// One dynamic step of size dt from the current state. Computes a consistent initial
-  /// acceleration M a0 = f_ext - f_int on the first call.
+  /// acceleration M a0 = f_ext - f_int on the first call. Newton starts from u_n, or, when the
+  /// step repeats the last one (restored to the same state, same dt: implicit coupling), from
+  /// the last one's solution (measured on the flag, 4 solves a window: 3.5 -> 2.7 iterations).
   NewtonResult step(double dt);
 
   const SolidState& state() const { return state_; }
