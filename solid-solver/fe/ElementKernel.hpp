@@ -32,11 +32,26 @@ struct ElementKernel {
     return shapes.rule->weights[q] * J.determinant();
   }
 
+  /// Per quadrature point: ∇_X N (N × Dim, column-major), then dV.
+  static constexpr int cachedPerPoint = N * Dim + 1;
+
+  /// Fills `cache` (shapes.size() × cachedPerPoint numbers) for the cell at X.
+  static void cacheGradients(const fem::TabulatedShapes& shapes, const Nodal& X, double* cache) {
+    Nodal G;
+    for (int q = 0; q < shapes.size(); ++q, cache += cachedPerPoint) {
+      cache[N * Dim] = gradients(shapes, q, X, G);
+      Eigen::Map<Nodal> stored(cache);
+      stored = G;
+    }
+  }
+
   /// The internal force f (node-major: a × Dim + i) and, when K is given, its tangent, of the
   /// cell with reference coordinates X and nodal displacements U (f and K are overwritten).
-  /// Throws DataError from the material (an inverted element).
+  /// `cache`: the cell's cacheGradients, or nullptr to compute them from X. Throws DataError
+  /// from the material (an inverted element).
   static void internalForce(const Material& material, const fem::TabulatedShapes& shapes,
-                            const Nodal& X, const Nodal& U, Vector& f, Matrix* K) {
+                            const Nodal& X, const Nodal& U, Vector& f, Matrix* K,
+                            const double* cache = nullptr) {
     const bool linear = material.geometricallyLinear();
     f.setZero();
     if (K) K->setZero();
@@ -47,7 +62,13 @@ struct ElementKernel {
     Eigen::Matrix<double, voigt, 1> Sv;
     Nodal fNodal = Nodal::Zero(); // without K: f_a,i = ∫ (Fk S ∇N_a)_i dV, which is Bᵀ S without B
     for (int q = 0; q < shapes.size(); ++q) {
-      const double dV = gradients(shapes, q, X, G);
+      double dV;
+      if (cache) {
+        G = Eigen::Map<const Nodal>(cache + q * cachedPerPoint);
+        dV = cache[q * cachedPerPoint + N * Dim];
+      } else {
+        dV = gradients(shapes, q, X, G);
+      }
       const Tensor H = U.transpose() * G; // H_iJ = u_i,J; the material takes H, not F = I + H
       const Tensor Fk = linear ? Tensor::Identity() : Tensor(Tensor::Identity() + H);
       if (!K) {

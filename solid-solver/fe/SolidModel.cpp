@@ -90,16 +90,26 @@ SolidModel::SolidModel(fem::Mesh mesh, Material material)
   gravity_ = Eigen::VectorXd::Zero(dimension());
   // ∫ ρ0 N_a dV, over all cells on every rank (no communication needed for gravity).
   nodalMass_ = Eigen::VectorXd::Zero(mesh_.nodeCount());
+  std::size_t cached = 0;
+  for (const auto& block : mesh_.cells)
+    withCellKernel(block.type, [&]<int Dim, int N>() {
+      cached += static_cast<std::size_t>(block.size()) * cellShapes(block.type).size() * ElementKernel<Dim, N>::cachedPerPoint;
+    });
+  const bool cache = cached * sizeof(double) <= (std::size_t{32} << 20);
   for (const auto& block : mesh_.cells) {
     scatter_.push_back(pattern_->nodeBlockOffsets(block, dimension()));
     withCellKernel(block.type, [&]<int Dim, int N>() {
       using Kernel = ElementKernel<Dim, N>;
       typename Kernel::Nodal X;
       Eigen::Matrix<double, N, 1> nodal;
+      const auto& shapes = cellShapes(block.type);
+      const std::size_t perCell = static_cast<std::size_t>(shapes.size()) * Kernel::cachedPerPoint;
+      auto& gradients = gradients_.emplace_back(cache ? perCell * block.size() : 0);
       for (int c = 0; c < block.size(); ++c) {
         gather(mesh_, block, c, nullptr, X, static_cast<typename Kernel::Nodal*>(nullptr));
-        Kernel::mass(material_.density, cellShapes(block.type), X, nullptr, nodal);
+        Kernel::mass(material_.density, shapes, X, nullptr, nodal);
         for (int a = 0; a < N; ++a) nodalMass_[block.cell(c)[a]] += nodal[a];
+        if (cache) Kernel::cacheGradients(shapes, X, gradients.data() + c * perCell);
       }
     });
   }
@@ -206,11 +216,13 @@ void SolidModel::internalForce(const Eigen::VectorXd& u, Eigen::VectorXd& f,
       typename Kernel::Nodal X, U;
       typename Kernel::Vector fe;
       typename Kernel::Matrix Ke;
+      const std::size_t perCell = static_cast<std::size_t>(shapes.size()) * Kernel::cachedPerPoint;
+      const double* cache = gradients_[bi].empty() ? nullptr : gradients_[bi].data();
       for (int c = 0; c < block.size(); ++c) {
         if (!mine(bi, c)) continue;
         gather(mesh_, block, c, &u, X, &U);
         try {
-          Kernel::internalForce(material_, shapes, X, U, fe, K ? &Ke : nullptr);
+          Kernel::internalForce(material_, shapes, X, U, fe, K ? &Ke : nullptr, cache ? cache + c * perCell : nullptr);
         } catch (const Error& e) {
           failIn(mesh_, block, c, e);
         }

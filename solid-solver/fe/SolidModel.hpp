@@ -128,6 +128,10 @@ private:
   Eigen::VectorXd gravity_;
   Eigen::VectorXd nodalMass_; ///< ∫ ρ0 N_a dV over the whole mesh: gravity is nodalMass_ × g
   std::vector<std::vector<int>> scatter_; ///< per cell block: SparsityPattern::nodeBlockOffsets
+  /// Per cell block, cell by cell: ElementKernel::cacheGradients (X never moves: the Jacobians
+  /// were a third of a residual's work on the flag). Empty blocks when the whole would pass
+  /// 32 MiB (large 3D meshes recompute them).
+  std::vector<std::vector<double>> gradients_;
   std::vector<SurfaceLoad> loads_;
   int rank_ = 0, size_ = 1;
   std::vector<std::vector<int>> owner_; ///< per block, per cell: owning rank (empty: all mine)
