@@ -40,17 +40,12 @@ double logJacobian(const Eigen::Matrix<double, Dim, Dim>& H) {
 } // namespace
 
 template <int Dim>
-Eigen::Matrix<double, Dim, Dim> Material::stress(const Eigen::Matrix<double, Dim, Dim>& H) const {
+Eigen::Matrix<double, Dim, Dim> Material::neoHookeanStress(const Eigen::Matrix<double, Dim, Dim>& H) const {
   using Tensor = Eigen::Matrix<double, Dim, Dim>;
   const Tensor I = Tensor::Identity();
-  const double l = lambda(), m = mu();
-  if (law == MaterialLaw::NeoHookean) {
-    const double lnJ = logJacobian<Dim>(H);
-    const Tensor E = greenLagrange<Dim>(H);
-    return (I + 2 * E).inverse() * (2 * m * E + l * lnJ * I); // μ(I - C⁻¹) + λ ln J C⁻¹, I - C⁻¹ = C⁻¹ 2E
-  }
-  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
-  return l * E.trace() * I + 2 * m * E;
+  const double lnJ = logJacobian<Dim>(H);
+  const Tensor E = greenLagrange<Dim>(H);
+  return (I + 2 * E).inverse() * (2 * mu() * E + lambda() * lnJ * I); // μ(I - C⁻¹) + λ ln J C⁻¹, I - C⁻¹ = C⁻¹ 2E
 }
 
 template <int Dim>
@@ -97,8 +92,8 @@ double Material::energy(const Eigen::Matrix<double, Dim, Dim>& H) const {
 
 template double Material::energy<2>(const Eigen::Matrix2d&) const;
 template double Material::energy<3>(const Eigen::Matrix3d&) const;
-template Eigen::Matrix2d Material::stress<2>(const Eigen::Matrix2d&) const;
-template Eigen::Matrix3d Material::stress<3>(const Eigen::Matrix3d&) const;
+template Eigen::Matrix2d Material::neoHookeanStress<2>(const Eigen::Matrix2d&) const;
+template Eigen::Matrix3d Material::neoHookeanStress<3>(const Eigen::Matrix3d&) const;
 template void Material::evaluate<2>(const Eigen::Matrix2d&, Eigen::Matrix2d&, Eigen::Matrix3d&) const;
 template void Material::evaluate<3>(const Eigen::Matrix3d&, Eigen::Matrix3d&, Eigen::Matrix<double, 6, 6>&) const;
 

@@ -37,6 +37,7 @@ struct Material {
                 Eigen::Matrix<double, Dim == 2 ? 3 : 6, Dim == 2 ? 3 : 6>& D) const;
 
   /// S alone, as evaluate() gives it: what a residual needs (the tangent costs more than S).
+  /// Inline: a call per quadrature point cost as much as the 2D stress itself.
   template <int Dim>
   Eigen::Matrix<double, Dim, Dim> stress(const Eigen::Matrix<double, Dim, Dim>& H) const;
 
@@ -47,13 +48,25 @@ struct Material {
 
   /// Throws ConfigError "<where>: ..." for E ≤ 0, ν outside (-1, 0.5), ρ < 0.
   void check(const std::string& where) const;
+
+private:
+  template <int Dim>
+  Eigen::Matrix<double, Dim, Dim> neoHookeanStress(const Eigen::Matrix<double, Dim, Dim>& H) const;
 };
 
 /// The Green–Lagrange strain E = (H + Hᵀ + HᵀH)/2 of the displacement gradient H = F - I: the
 /// same as (FᵀF - I)/2 without its cancellation (accurate to round-off relative to |H| + |H|²).
 template <int Dim>
-Eigen::Matrix<double, Dim, Dim> greenLagrange(const Eigen::Matrix<double, Dim, Dim>& H) {
+EIGEN_STRONG_INLINE Eigen::Matrix<double, Dim, Dim> greenLagrange(const Eigen::Matrix<double, Dim, Dim>& H) {
   return 0.5 * (H + H.transpose() + H.transpose() * H);
+}
+
+template <int Dim>
+EIGEN_STRONG_INLINE Eigen::Matrix<double, Dim, Dim> Material::stress(const Eigen::Matrix<double, Dim, Dim>& H) const {
+  using Tensor = Eigen::Matrix<double, Dim, Dim>;
+  if (law == MaterialLaw::NeoHookean) return neoHookeanStress<Dim>(H);
+  const Tensor E = law == MaterialLaw::LinearElastic ? Tensor(0.5 * (H + H.transpose())) : greenLagrange<Dim>(H);
+  return lambda() * E.trace() * Tensor::Identity() + 2 * mu() * E;
 }
 
 MaterialLaw materialLawFromName(const std::string& name);
