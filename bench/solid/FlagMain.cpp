@@ -15,6 +15,18 @@
 // the pieces of one Newton iteration at the final state (CPU time). Prints both; writes --csv
 // with case,ms_per_solve,cpu_ms_per_solve,newton_per_solve,factorizations_per_solve,solves,
 // max_relative_residual.
+//
+// Measured (December, 2 cores shared with other builds; 100 windows x 4 solves, CPU ms per solve
+// and Newton iterations per solve, before -> after branch solidfast):
+//   h = 5 mm, 1633 nodes:   lift 500 Pa  2.22 -> 1.13 ms, 3.53 -> 2.72;  lift 20 Pa  1.75 -> 0.94 ms,
+//                           2.55 -> 2.06;  lift 1 Pa  no convergence (‖R‖ stalled at 2.6e-11,
+//                           reference 3.6e-4) -> 0.80 ms, 1.58
+//   h = 6.5 mm, 997 nodes:  lift 500 Pa  1.33 -> 0.66 ms, 3.53 -> 2.71;  lift 20 Pa  1.03 -> 0.54 ms;
+//                           lift 1 Pa  no convergence -> 0.47 ms
+// The pieces (h = 5 mm, CPU ms, before -> after): a residual's internal force 0.254 -> 0.139,
+// factorization 4.61 -> 1.75, back-substitution 0.118 -> 0.067; a solve is now ~3.7 residuals
+// and back-substitutions, and a fresh tangent (assembly 0.9 + load stiffness 0.3 ms + the
+// factorization) once in 50 solves.
 #include "common/fem/GmshMesh.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
