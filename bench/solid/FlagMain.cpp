@@ -23,6 +23,9 @@
 //                           reference 3.6e-4) -> 0.80 ms, 1.58
 //   h = 6.5 mm, 997 nodes:  lift 500 Pa  1.33 -> 0.66 ms, 3.53 -> 2.71;  lift 20 Pa  1.03 -> 0.54 ms;
 //                           lift 1 Pa  no convergence -> 0.47 ms
+//   FSI1's window, --dt 0.1 (h = 5 mm, 50 windows): lift 2 Pa  8.14 -> 1.85 ms, 2.90 -> 1.88,
+//                           factorizations per solve 0.95 -> 0.28;  lift 20 Pa  10.1 -> 2.24 ms,
+//                           4.68 -> 2.85
 // The pieces (h = 5 mm, CPU ms, before -> after): a residual's internal force 0.254 -> 0.139,
 // factorization 4.61 -> 1.75, back-substitution 0.118 -> 0.067; a solve is now ~3.7 residuals
 // and back-substitutions, and a fresh tangent (assembly 0.9 + load stiffness 0.3 ms + the
