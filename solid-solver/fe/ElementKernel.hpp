@@ -32,11 +32,26 @@ struct ElementKernel {
     return shapes.rule->weights[q] * J.determinant();
   }
 
+  /// Per quadrature point: ∇_X N (N × Dim, column-major), then dV.
+  static constexpr int cachedPerPoint = N * Dim + 1;
+
+  /// Fills `cache` (shapes.size() × cachedPerPoint numbers) for the cell at X.
+  static void cacheGradients(const fem::TabulatedShapes& shapes, const Nodal& X, double* cache) {
+    Nodal G;
+    for (int q = 0; q < shapes.size(); ++q, cache += cachedPerPoint) {
+      cache[N * Dim] = gradients(shapes, q, X, G);
+      Eigen::Map<Nodal> stored(cache);
+      stored = G;
+    }
+  }
+
   /// The internal force f (node-major: a × Dim + i) and, when K is given, its tangent, of the
   /// cell with reference coordinates X and nodal displacements U (f and K are overwritten).
-  /// Throws DataError from the material (an inverted element).
+  /// `cache`: the cell's cacheGradients, or nullptr to compute them from X. Throws DataError
+  /// from the material (an inverted element).
   static void internalForce(const Material& material, const fem::TabulatedShapes& shapes,
-                            const Nodal& X, const Nodal& U, Vector& f, Matrix* K) {
+                            const Nodal& X, const Nodal& U, Vector& f, Matrix* K,
+                            const double* cache = nullptr) {
     const bool linear = material.geometricallyLinear();
     f.setZero();
     if (K) K->setZero();
@@ -45,12 +60,24 @@ struct ElementKernel {
     Eigen::Matrix<double, voigt, voigt> D;
     Eigen::Matrix<double, voigt, dofs> B;
     Eigen::Matrix<double, voigt, 1> Sv;
+    Nodal fNodal = Nodal::Zero(); // without K: f_a,i = ∫ (Fk S ∇N_a)_i dV, which is Bᵀ S without B
     for (int q = 0; q < shapes.size(); ++q) {
-      const double dV = gradients(shapes, q, X, G);
-      const Tensor F = Tensor::Identity() + U.transpose() * G; // F_iJ = δ + u_i,J
-      material.evaluate<Dim>(F, S, D);
+      double dV;
+      if (cache) {
+        G = Eigen::Map<const Nodal>(cache + q * cachedPerPoint);
+        dV = cache[q * cachedPerPoint + N * Dim];
+      } else {
+        dV = gradients(shapes, q, X, G);
+      }
+      const Tensor H = U.transpose() * G; // H_iJ = u_i,J; the material takes H, not F = I + H
+      const Tensor Fk = linear ? Tensor::Identity() : Tensor(Tensor::Identity() + H);
+      if (!K) {
+        const Tensor P = Fk * (dV * material.stress<Dim>(H));
+        fNodal.noalias() += G * P.transpose();
+        continue;
+      }
+      material.evaluate<Dim>(H, S, D);
       // Kinematics: B maps nodal increments to Voigt strain increments δE (δε when linear).
-      const Tensor Fk = linear ? Tensor::Identity() : F;
       for (int I = 0; I < voigt; ++I) {
         const auto [p, r] = voigtPair(Dim, I);
         Sv[I] = S(p, r);
@@ -59,7 +86,6 @@ struct ElementKernel {
             B(I, a * Dim + i) = p == r ? Fk(i, p) * G(a, p) : Fk(i, p) * G(a, r) + Fk(i, r) * G(a, p);
       }
       f.noalias() += B.transpose() * (dV * Sv);
-      if (!K) continue;
       const Eigen::Matrix<double, voigt, dofs> DB = dV * (D * B);
       K->noalias() += B.transpose().lazyProduct(DB);
       if (linear) continue;
@@ -69,6 +95,9 @@ struct ElementKernel {
         for (int b = 0; b < N; ++b)
           for (int i = 0; i < Dim; ++i) (*K)(a * Dim + i, b * Dim + i) += GSG(a, b);
     }
+    if (!K)
+      for (int a = 0; a < N; ++a)
+        for (int i = 0; i < Dim; ++i) f[a * Dim + i] = fNodal(a, i);
   }
 
   /// ∫ Ψ(F) dV of the cell.
@@ -78,7 +107,7 @@ struct ElementKernel {
     double sum = 0;
     for (int q = 0; q < shapes.size(); ++q) {
       const double dV = gradients(shapes, q, X, G);
-      sum += dV * material.energy<Dim>(Tensor(Tensor::Identity() + U.transpose() * G));
+      sum += dV * material.energy<Dim>(Tensor(U.transpose() * G));
     }
     return sum;
   }

@@ -13,7 +13,8 @@
 // the correction the factored tangent gives for its residual (one back-substitution, then
 // applied). The increment just taken would measure the previous iterate's error, one iteration
 // late under quadratic convergence. Also converged at the round-off floor: the increment at
-// 1e-13 ‖u‖ or ‖R‖ at 1e-14 · reference.
+// 1e-13 ‖u‖ or ‖R‖ at 1e-14 · reference. A start that passes both tests returns after that one
+// back-substitution, with 0 iterations (a coupling window repeated with an unchanged load).
 //
 // The tangent: assembled and factored at the start (unless `factored` says the solver already
 // holds one, e.g. from the last time step) and again after any iteration that reduced ‖R‖ by
@@ -49,6 +50,7 @@ struct NewtonResult {
   int iterations = 0;
   int factorizations = 0; ///< tangents assembled and factored
   double residual = 0; ///< final ‖R‖
+  double reference = 0; ///< the force scale ‖R‖ was tested against (residual / reference: relative)
   std::vector<double> residuals; ///< ‖R‖ before the first and after each iteration
 };
 

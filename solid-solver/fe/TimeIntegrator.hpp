@@ -49,7 +49,9 @@ public:
   /// increment on, Newton starts from the linear extrapolation of the last two solutions.
   NewtonResult solveStaticIncrementally(int steps);
   /// One dynamic step of size dt from the current state. Computes a consistent initial
-  /// acceleration M a0 = f_ext - f_int on the first call.
+  /// acceleration M a0 = f_ext - f_int on the first call. Newton starts from u_n, or, when the
+  /// step repeats the last one (restored to the same state, same dt: implicit coupling), from
+  /// the last one's solution (measured on the flag, 4 solves a window: 3.5 -> 2.7 iterations).
   NewtonResult step(double dt);
 
   const SolidState& state() const { return state_; }
@@ -68,6 +70,11 @@ private:
   bool haveMass_ = false;
   double tangentStep_ = 0; ///< > 0: the solver holds the dynamic tangent of a step of this size
   SolidState state_;
+  /// The last dynamic step: the state it started from and the u it reached. Implicit coupling
+  /// repeats a window from its checkpoint with a slightly changed load: that u starts Newton.
+  SolidState lastStart_;
+  Eigen::VectorXd lastSolution_;
+  double lastStep_ = 0;
 };
 
 TimeScheme timeSchemeFromName(const std::string& name);
