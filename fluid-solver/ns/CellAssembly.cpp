@@ -3,6 +3,7 @@
 #include "common/Error.hpp"
 #include "fluid-solver/ns/StabilizedP1Kernel.hpp"
 #include "fluid-solver/ns/TaylorHoodKernel.hpp"
+#include "fluid-solver/ns/TaylorHoodTriangleKernel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -176,7 +177,7 @@ std::unique_ptr<CellAssembly> CellAssembly::create(FlowElement element, const Ve
   if (blocks && !p1) throw Error("fluid: blocked assembly needs element p1p1 (internal error)");
   if (space.dim() == 2) {
     if (p1) return std::make_unique<KernelAssembly<StabilizedP1Kernel<2>, 2>>(space, pattern, std::move(cells), blocks);
-    return std::make_unique<KernelAssembly<TaylorHoodKernel<2>, 2>>(space, pattern, std::move(cells), nullptr);
+    return std::make_unique<KernelAssembly<TaylorHoodTriangleKernel, 2>>(space, pattern, std::move(cells), nullptr);
   }
   if (p1) return std::make_unique<KernelAssembly<StabilizedP1Kernel<3>, 3>>(space, pattern, std::move(cells), blocks);
   return std::make_unique<KernelAssembly<TaylorHoodKernel<3>, 3>>(space, pattern, std::move(cells), nullptr);
