@@ -85,8 +85,9 @@ Case makeCase(const std::string& name) {
 
 LinearSolverKind linearKind(const std::string& name) {
   if (name == "direct") return LinearSolverKind::Direct;
+  if (name == "lagged-lu") return LinearSolverKind::LaggedLu;
   if (name == "fieldsplit") return LinearSolverKind::FieldSplit;
-  throw ConfigError("--linear: " + name + " is not direct or fieldsplit");
+  throw ConfigError("--linear: " + name + " is not direct, lagged-lu or fieldsplit");
 }
 
 struct Totals {
@@ -96,7 +97,7 @@ struct Totals {
     ++solves;
     newton += r.nonlinearIterations;
     linear += r.linearIterations;
-    factorizations += r.nonlinearIterations; // direct: one LU per Newton iteration
+    factorizations += r.factorizations;
     seconds += r.seconds;
     assembly += r.assemblySeconds;
     matrix += r.matrixSeconds;
@@ -109,7 +110,7 @@ struct Totals {
 
 int main(int argc, char** argv) {
   try {
-    std::string caseName = "flap", meshFile, linears = "direct", csv, petsc;
+    std::string caseName = "flap", meshFile, linears = "direct,lagged-lu", csv, petsc;
     int steps = 30, iterations = 2;
     double dt = 0;
     for (int i = 1; i + 1 < argc; i += 2) {

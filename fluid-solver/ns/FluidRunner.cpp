@@ -17,11 +17,12 @@ FluidRunner::FluidRunner(const FluidSceneSettings& settings)
     : FluidRunner(settings, readGmshFile(settings.meshPath)) {}
 
 FluidRunner::FluidRunner(const FluidSceneSettings& settings, FluidMesh mesh) : settings_(settings) {
-  // MUMPS is the faster choice on 2D meshes; on 3D ones the field split for Taylor–Hood and ILU
-  // for the stabilized element (bench/fluid).
+  // MUMPS is the faster choice on 2D meshes, for Taylor–Hood's Newton steps lagged
+  // (bench/fluid/coupled2d.cpp); on 3D ones the field split for Taylor–Hood and ILU for the
+  // stabilized element (bench/fluid).
   const bool p1 = settings_.flow.element == FlowElement::StabilizedP1;
   if (!settings_.linearSolverGiven)
-    settings_.flow.linear.kind = mesh.dim == 2 ? LinearSolverKind::Direct
+    settings_.flow.linear.kind = mesh.dim == 2 ? (p1 ? LinearSolverKind::Direct : LinearSolverKind::LaggedLu)
                                  : p1          ? LinearSolverKind::Ilu
                                                : LinearSolverKind::FieldSplit;
   solver_ = std::make_unique<NavierStokesSolver>(std::move(mesh), settings_.flow);

@@ -118,9 +118,10 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
   flow.nonlinearTolerance = settings.number("nonlinear-tolerance", 1e-10, Range::positive());
   result.linearSolverGiven = settings.child("linear-solver").present();
   const std::string linear =
-      settings.child("linear-solver").choice({"direct", "fieldsplit", "ilu"}, "direct");
-  flow.linear.kind = linear == "fieldsplit" ? LinearSolverKind::FieldSplit
-                     : linear == "ilu"      ? LinearSolverKind::Ilu
+      settings.child("linear-solver").choice({"direct", "lagged-lu", "fieldsplit", "ilu"}, "direct");
+  flow.linear.kind = linear == "fieldsplit"  ? LinearSolverKind::FieldSplit
+                     : linear == "ilu"       ? LinearSolverKind::Ilu
+                     : linear == "lagged-lu" ? LinearSolverKind::LaggedLu
                                             : LinearSolverKind::Direct;
   if (!p1 && flow.linear.kind == LinearSolverKind::Ilu)
     settings.child("linear-solver").error("ilu needs element: p1p1 (Taylor-Hood's pressure block "

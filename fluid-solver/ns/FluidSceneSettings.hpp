@@ -12,10 +12,12 @@
 //     linearization: newton             # newton | picard | semi-implicit (one linear solve per
 //                                       # step); default newton, semi-implicit for p1p1, which
 //                                       # rejects newton
-//     linear-solver: direct             # direct (MUMPS) | fieldsplit (Schur + hypre) | ilu (GMRES
-//                                       # + ILU(0), p1p1 only); default: direct on triangles; on
-//                                       # tetrahedra fieldsplit (taylor-hood, measured 2.6x faster
-//                                       # on the 4 708-tet bench pipe) or ilu (p1p1, bench/fluid)
+//     linear-solver: lagged-lu          # direct (MUMPS) | lagged-lu (GMRES on an earlier MUMPS
+//                                       # LU, PetscLinearSolver.hpp) | fieldsplit (Schur + hypre)
+//                                       # | ilu (GMRES + ILU(0), p1p1 only); default: on triangles
+//                                       # lagged-lu (taylor-hood) or direct (p1p1); on tetrahedra
+//                                       # fieldsplit (taylor-hood, measured 2.6x faster on the
+//                                       # 4 708-tet bench pipe) or ilu (p1p1, bench/fluid)
 //     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor"
 //     boundaries:                       # one entry per boundary physical group
 //       inlet:  {type: velocity-inlet, profile: parabolic, peak: 0.3,

@@ -149,7 +149,8 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
       throw ConfigError("fluid: linear-solver fieldsplit with element p1p1 runs on one rank only; "
                         "use ilu or direct");
     const std::string options =
-        settings_.linear.kind == LinearSolverKind::Direct
+        settings_.linear.kind == LinearSolverKind::Direct ||
+                settings_.linear.kind == LinearSolverKind::LaggedLu // a lagged LU on one rank only
             ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
         : settings_.linear.kind == LinearSolverKind::Ilu
             ? "-ksp_type gmres -ksp_gmres_restart 100 -pc_type bjacobi -sub_pc_type ilu"
@@ -318,6 +319,9 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   }
   applyDirichlet(fixed, x, residual, true);
   const double initialResidual = residual.lpNorm<Eigen::Infinity>();
+  const int factorizations = linearSolver_ ? linearSolver_->factorizations() : 0;
+  if (linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu)
+    linearSolver_->setRelativeTolerance(linear ? 0.0 : settings_.linear.newtonTolerance);
   for (int iteration = 1;; ++iteration) {
     // A semi-implicit step starts its Krylov solve from the extrapolated state (the convecting
     // velocity and the pressure trend) instead of the last one: the same tolerance, relative to
@@ -388,6 +392,7 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   }
   unpackState(x);
   lastResidual_ = raw;
+  if (linearSolver_) report.factorizations = linearSolver_->factorizations() - factorizations;
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

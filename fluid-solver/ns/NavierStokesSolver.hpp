@@ -67,6 +67,7 @@ struct FlowState {
 struct StepReport {
   int nonlinearIterations = 0;
   int linearIterations = 0; ///< summed over nonlinear iterations
+  int factorizations = 0;   ///< LU factorizations (or preconditioner setups), one rank
   double seconds = 0.0;
   // Wall-time split of `seconds` (one rank; the rest is boundary rows, state and vector work):
   double assemblySeconds = 0.0;       ///< cell loop and boundary tractions

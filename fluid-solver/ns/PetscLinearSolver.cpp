@@ -45,6 +45,12 @@ struct PetscLinearSolver::Impl {
   IS velocity = nullptr, pressure = nullptr;
   int size = -1;
   Timing timing;
+  int factorizations = 0;
+  bool refactor = true; // lagged-lu: the next solve builds a new factorization
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  PetscInt maxIterations = 0;         // as set up, user options included
+  PetscReal configuredTolerance = 0;  // the same
+  double requestedTolerance = 0;      // setRelativeTolerance; 0: the configured one
   // A BlockMatrix whose values live in PETSc's matrix (BlockMatrix::useStorage): unknown
   // f·nodes + a is PETSc's position(a)·fields + f.
   BlockMatrix* userBlocks = nullptr;
@@ -116,6 +122,9 @@ struct PetscLinearSolver::Impl {
     if (settings.kind == LinearSolverKind::Direct) {
       options = p + "ksp_type preonly " + p + "pc_type lu " + p +
                 "pc_factor_mat_solver_type mumps ";
+    } else if (settings.kind == LinearSolverKind::LaggedLu) {
+      options = p + "ksp_type gmres " + p + "ksp_pc_side right " + p + "pc_type lu " + p +
+                "pc_factor_mat_solver_type mumps ";
     } else if (settings.kind == LinearSolverKind::Ilu) {
       // Reverse Cuthill–McKee before the factorization: measured 17 instead of 23 iterations
       // per step on the bench pipe (bench/fluid). A BlockMatrix is in that order already
@@ -147,6 +156,9 @@ struct PetscLinearSolver::Impl {
     check(KSPSetTolerances(ksp, settings.relativeTolerance, 1e-300, PETSC_DEFAULT,
                            settings.maxIterations), "KSPSetTolerances");
     check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+    PetscReal atol, dtol;
+    check(KSPGetTolerances(ksp, &configuredTolerance, &atol, &dtol, &maxIterations),
+          "KSPGetTolerances");
     if (settings.kind == LinearSolverKind::FieldSplit) {
       PC pc;
       check(KSPGetPC(ksp, &pc), "KSPGetPC");
@@ -218,12 +230,43 @@ int PetscLinearSolver::solve(BlockMatrix& blocks, const Eigen::VectorXd& rhs, Ei
 int PetscLinearSolver::solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
                                       const Eigen::VectorXd* guess) {
   auto& m = *impl_;
+  m.timing.preconditioner = m.timing.krylov = 0;
+  if (m.settings.kind != LinearSolverKind::LaggedLu) {
+    const int iterations = krylovSolve(rhs, x, reuse, guess, m.maxIterations);
+    if (iterations < 0) throwFailure();
+    return iterations;
+  }
+  // Lagged LU: a kept factorization gets twice the allowed iterations before the solve is given
+  // up and repeated on a new one; needing more than the allowed refactors next time.
+  const int allowed = m.settings.laggedIterations;
+  const bool keep = !m.refactor;
+  int iterations = krylovSolve(rhs, x, keep, guess, keep ? 2 * allowed : m.maxIterations);
+  int spent = 0;
+  if (iterations < 0 && keep) {
+    spent = 2 * allowed;
+    iterations = krylovSolve(rhs, x, false, guess, m.maxIterations);
+  }
+  if (iterations < 0) throwFailure();
+  m.refactor = iterations > allowed;
+  return spent + iterations;
+}
+
+// One KSP solve; the iteration count, or −1 when it diverged or ran out of iterations.
+int PetscLinearSolver::krylovSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
+                                   const Eigen::VectorXd* guess, int maxIterations) {
+  auto& m = *impl_;
   auto start = std::chrono::steady_clock::now();
   check(KSPSetReusePreconditioner(m.ksp, reuse ? PETSC_TRUE : PETSC_FALSE),
         "KSPSetReusePreconditioner");
+  PetscReal rtol, atol, dtol;
+  PetscInt unused;
+  check(KSPGetTolerances(m.ksp, &rtol, &atol, &dtol, &unused), "KSPGetTolerances");
+  rtol = m.requestedTolerance > 0 ? m.requestedTolerance : m.configuredTolerance;
+  check(KSPSetTolerances(m.ksp, rtol, atol, dtol, maxIterations), "KSPSetTolerances");
   check(KSPSetOperators(m.ksp, m.matrix, m.matrix), "KSPSetOperators");
   check(KSPSetUp(m.ksp), "KSPSetUp");
-  m.timing.preconditioner = secondsSince(start);
+  if (!reuse || m.settings.kind == LinearSolverKind::Direct) ++m.factorizations;
+  m.timing.preconditioner += secondsSince(start);
   PetscScalar* values;
   check(VecGetArray(m.b, &values), "VecGetArray");
   for (int i = 0; i < m.size; ++i) values[m.petscIndex(i)] = rhs[i];
@@ -240,12 +283,9 @@ int PetscLinearSolver::solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorX
         "KSPSetInitialGuessNonzero");
   start = std::chrono::steady_clock::now();
   check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
-  m.timing.krylov = secondsSince(start);
-  KSPConvergedReason reason;
-  check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
-  if (reason < 0)
-    throw DataError(std::string("fluid linear solve failed: ") + KSPConvergedReasons[reason] +
-                    " (try linear-solver: direct, or a smaller time step)");
+  m.timing.krylov += secondsSince(start);
+  check(KSPGetConvergedReason(m.ksp, &m.reason), "KSPGetConvergedReason");
+  if (m.reason < 0) return -1;
   PetscInt iterations;
   check(KSPGetIterationNumber(m.ksp, &iterations), "KSPGetIterationNumber");
   const PetscScalar* solution;
@@ -256,6 +296,17 @@ int PetscLinearSolver::solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorX
   return std::max<int>(1, static_cast<int>(iterations));
 }
 
+void PetscLinearSolver::throwFailure() const {
+  throw DataError(std::string("fluid linear solve failed: ") + KSPConvergedReasons[impl_->reason] +
+                  " (try linear-solver: direct, or a smaller time step)");
+}
+
 const PetscLinearSolver::Timing& PetscLinearSolver::lastTiming() const { return impl_->timing; }
+
+int PetscLinearSolver::factorizations() const { return impl_->factorizations; }
+
+void PetscLinearSolver::setRelativeTolerance(double tolerance) {
+  impl_->requestedTolerance = tolerance;
+}
 
 } // namespace systole::fluid::ns

@@ -1,7 +1,13 @@
 #pragma once
 // The fluid's linear solves through PETSc KSP, on one rank (PETSC_COMM_SELF); over several ranks
 // the solver uses fem::DistributedPetscSolver instead (NavierStokesSolver.hpp).
-//   direct:      LU by MUMPS (robust; the 2D default).
+//   direct:      LU by MUMPS (robust).
+//   lagged-lu:   GMRES (right-preconditioned: it stops on the true residual) preconditioned by
+//                the MUMPS LU of an earlier matrix — an earlier Newton iteration, time step or
+//                coupling iteration: consecutive Jacobians differ little, and a factorization
+//                costs ~15 of its triangular solves. It is refactored when GMRES needs more than
+//                `laggedIterations` (then at the next solve) or fails (then at once, and the solve
+//                repeated). The same answer as direct to the linear tolerance; the 2D default.
 //   fieldsplit:  FGMRES preconditioned by an upper block-triangular Schur factorization
 //                [A B^T; B 0]: the velocity block by one hypre BoomerAMG V-cycle, the Schur complement
 //                by BoomerAMG on its "selfp" approximation B diag(A)^-1 B^T (the pressure Laplacian
@@ -25,12 +31,19 @@ namespace systole::fluid::ns {
 
 class BlockMatrix;
 
-enum class LinearSolverKind { Direct, FieldSplit, Ilu };
+enum class LinearSolverKind { Direct, FieldSplit, Ilu, LaggedLu };
 
 struct LinearSolverSettings {
   LinearSolverKind kind = LinearSolverKind::Direct;
-  double relativeTolerance = 1e-10; ///< of the preconditioned residual (fieldsplit)
+  /// Of the preconditioned residual (fieldsplit, ilu) or of the true one (lagged-lu).
+  double relativeTolerance = 1e-10;
   int maxIterations = 1000;
+  int laggedIterations = 4;         ///< lagged-lu: more GMRES iterations refactor
+  /// lagged-lu inside Newton: the iteration corrects what the linear solve leaves, so a loose
+  /// tolerance costs no Newton iteration (flap bench: still 3 per step, states within 1e-12 of
+  /// direct's) and keeps one factorization for ~7 solves instead of ~1.
+  double newtonTolerance = 1e-4;
+
   std::string extraOptions;         ///< PETSc options, without the solver's prefix
 };
 
@@ -67,10 +80,18 @@ public:
     double matrix = 0, preconditioner = 0, krylov = 0;
   };
   const Timing& lastTiming() const;
+  /// Relative tolerance of the following iterative solves (overriding settings and -ksp_rtol);
+  /// 0 returns to those.
+  void setRelativeTolerance(double tolerance);
+  /// LU factorizations so far (direct and lagged-lu; other kinds: preconditioner setups).
+  int factorizations() const;
 
 private:
   int solveAssembled(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
                      const Eigen::VectorXd* guess);
+  int krylovSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, bool reuse,
+                  const Eigen::VectorXd* guess, int maxIterations);
+  [[noreturn]] void throwFailure() const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
