@@ -203,11 +203,12 @@ void NavierStokesSolver::checkCells(const Eigen::Matrix3Xd& vertices) const {
   }
 }
 
-Eigen::VectorXd NavierStokesSolver::packState() const {
+Eigen::VectorXd NavierStokesSolver::pack(const Eigen::Matrix3Xd& velocity,
+                                         const Eigen::VectorXd& pressure) const {
   const int nodes = space_.nodeCount();
   Eigen::VectorXd x(unknownCount());
-  for (int i = 0; i < dim_; ++i) x.segment(i * nodes, nodes) = state_.velocity.row(i).transpose();
-  x.tail(mesh_.vertexCount()) = state_.pressure;
+  for (int i = 0; i < dim_; ++i) x.segment(i * nodes, nodes) = velocity.row(i).transpose();
+  x.tail(mesh_.vertexCount()) = pressure;
   return x;
 }
 
@@ -263,6 +264,20 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
                       : Eigen::Matrix3Xd((a1 * state_.velocity + a2 * state_.previousVelocity) / dt);
 
   const FlowState before = state_;
+  // Newton and Picard start from the best guess at hand (only the iteration count depends on
+  // it): a repeated step (the next implicit coupling iteration of a window) from the last one's
+  // answer, a new step from the linear extrapolation of the last two levels.
+  const bool iterative = settings_.model == FlowModel::NavierStokes && level.advecting.size() == 0;
+  const bool repeated = lastAnswer_.size() == unknownCount() && lastStart_ == state_.step &&
+                        lastStartTime_ == state_.time && lastDt_ == dt;
+  if (iterative && repeated) {
+    level.guess = lastAnswer_;
+  } else if (iterative && state_.previousDt > 0 && state_.previousVelocity.size() > 0 &&
+             state_.previousPressure.size() == state_.pressure.size()) {
+    const double omega = dt / state_.previousDt;
+    level.guess = pack((1 + omega) * state_.velocity - omega * state_.previousVelocity,
+                       (1 + omega) * state_.pressure - omega * state_.previousPressure);
+  }
   // Lumped outlet models take the previous step's outflow (explicit in Q, stated in the header).
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b) {
     const auto& c = settings_.boundaries[b];
@@ -282,6 +297,10 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
     state_ = before;
     throw;
   }
+  lastAnswer_ = packState();
+  lastStart_ = before.step;
+  lastStartTime_ = before.time;
+  lastDt_ = dt;
   state_.time = level.time;
   state_.step += 1;
   state_.previousDt = dt;
@@ -294,7 +313,7 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
 StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   const auto start = std::chrono::steady_clock::now();
   StepReport report;
-  Eigen::VectorXd x = packState();
+  Eigen::VectorXd x = level.guess.size() > 0 ? level.guess : packState();
   const Eigen::VectorXd fixed = dirichletValues(level);
   // Semi-implicit steps are linear (the convecting velocity is given); a steady solve has no
   // earlier levels to extrapolate from and iterates as Picard.
@@ -322,6 +341,11 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   const int factorizations = linearSolver_ ? linearSolver_->factorizations() : 0;
   if (linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu)
     linearSolver_->setRelativeTolerance(linear ? 0.0 : settings_.linear.newtonTolerance);
+  // Newton with a direct or lagged LU knows how well each linear solve went (stop test below).
+  const bool predict = !linear && settings_.linearization == Linearization::Newton &&
+                       linearSolver_ && (settings_.linear.kind == LinearSolverKind::Direct ||
+                                         settings_.linear.kind == LinearSolverKind::LaggedLu);
+  double lastDu = 0.0, lastDp = 0.0; // the previous iteration's updates
   for (int iteration = 1;; ++iteration) {
     // A semi-implicit step starts its Krylov solve from the extrapolated state (the convecting
     // velocity and the pressure trend) instead of the last one: the same tolerance, relative to
@@ -378,7 +402,21 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
     const bool smallUpdate = du <= tol * std::max(u, 1e-300) &&
                              dp <= tol * std::max(pressureScale, 1e-300);
     const bool smallResidual = residual.lpNorm<Eigen::Infinity>() <= tol * initialResidual;
-    if (linear || smallUpdate || smallResidual || (du == 0 && dp == 0)) break;
+    // The update measures the last iterate's error, not this one's: Newton's next update is
+    // about θ² times this one (θ the last contraction) plus what the linear solve left. When
+    // that, with a margin of 10, is within the tolerance, the iteration that would only show it
+    // is skipped (on the flap's coupling iterations: 1e-13 updates after 1e-9 ones).
+    bool predicted = false;
+    if (predict && iteration > 1 && lastDu > 0 && lastDp > 0) {
+      const double thetaU = du / lastDu, thetaP = dp / lastDp;
+      const double left = linearSolver_->lastResidualRatio();
+      predicted = thetaU < 0.1 && thetaP < 0.1 &&
+                  10 * (thetaU * thetaU + left) * du <= tol * u &&
+                  10 * (thetaP * thetaP + left) * dp <= tol * pressureScale;
+    }
+    lastDu = du;
+    lastDp = dp;
+    if (linear || smallUpdate || smallResidual || predicted || (du == 0 && dp == 0)) break;
     if (!std::isfinite(du) || iteration >= settings_.maxNonlinearIterations)
       throw DataError("fluid step " + std::to_string(state_.step + 1) + " (t = " +
                       std::to_string(level.time) + " s): nonlinear iteration did not converge in " +

@@ -124,6 +124,7 @@ private:
     Eigen::Matrix3Xd vertices;
     Eigen::Matrix3Xd advecting;     // semi-implicit: the extrapolated velocity; else empty
     Eigen::VectorXd pressureGuess;  // semi-implicit: the extrapolated pressure; else empty
+    Eigen::VectorXd guess;          // Newton's first iterate; empty: the last state
     double dt = 0.0;                // 0: steady
     double time = 0.0;
   };
@@ -138,7 +139,8 @@ private:
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
   /// Dirichlet values per unknown (NaN where free) at the new level.
   Eigen::VectorXd dirichletValues(const TimeLevel& level) const;
-  Eigen::VectorXd packState() const;
+  Eigen::VectorXd packState() const { return pack(state_.velocity, state_.pressure); }
+  Eigen::VectorXd pack(const Eigen::Matrix3Xd& velocity, const Eigen::VectorXd& pressure) const;
   void unpackState(const Eigen::VectorXd& x);
   void checkCells(const Eigen::Matrix3Xd& vertices) const;
   double flowRate(const std::string& group, const Eigen::Matrix3Xd& vertices,
@@ -168,6 +170,9 @@ private:
   std::vector<int> ownedCells_; // the cells this rank assembles (all of them on one rank)
   FlowState state_;
   Eigen::VectorXd lastResidual_; // momentum residual without boundary rows, for forces
+  Eigen::VectorXd lastAnswer_;   // of the last step, which started from step lastStart_
+  int lastStart_ = -1;
+  double lastStartTime_ = 0.0, lastDt_ = 0.0;
   bool pinPressure_ = false;
 };
 

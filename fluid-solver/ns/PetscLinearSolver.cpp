@@ -51,6 +51,7 @@ struct PetscLinearSolver::Impl {
   PetscInt maxIterations = 0;         // as set up, user options included
   PetscReal configuredTolerance = 0;  // the same
   double requestedTolerance = 0;      // setRelativeTolerance; 0: the configured one
+  double residualRatio = 0;           // of the last solve
   // A BlockMatrix whose values live in PETSc's matrix (BlockMatrix::useStorage): unknown
   // f·nodes + a is PETSc's position(a)·fields + f.
   BlockMatrix* userBlocks = nullptr;
@@ -286,6 +287,13 @@ int PetscLinearSolver::krylovSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& 
   m.timing.krylov += secondsSince(start);
   check(KSPGetConvergedReason(m.ksp, &m.reason), "KSPGetConvergedReason");
   if (m.reason < 0) return -1;
+  m.residualRatio = 0.0; // direct: round-off
+  if (m.settings.kind != LinearSolverKind::Direct) {
+    PetscReal residual, norm;
+    check(KSPGetResidualNorm(m.ksp, &residual), "KSPGetResidualNorm");
+    check(VecNorm(m.b, NORM_2, &norm), "VecNorm");
+    m.residualRatio = norm > 0 ? residual / norm : 0.0;
+  }
   PetscInt iterations;
   check(KSPGetIterationNumber(m.ksp, &iterations), "KSPGetIterationNumber");
   const PetscScalar* solution;
@@ -304,6 +312,8 @@ void PetscLinearSolver::throwFailure() const {
 const PetscLinearSolver::Timing& PetscLinearSolver::lastTiming() const { return impl_->timing; }
 
 int PetscLinearSolver::factorizations() const { return impl_->factorizations; }
+
+double PetscLinearSolver::lastResidualRatio() const { return impl_->residualRatio; }
 
 void PetscLinearSolver::setRelativeTolerance(double tolerance) {
   impl_->requestedTolerance = tolerance;

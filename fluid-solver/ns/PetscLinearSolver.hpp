@@ -83,6 +83,9 @@ public:
   /// Relative tolerance of the following iterative solves (overriding settings and -ksp_rtol);
   /// 0 returns to those.
   void setRelativeTolerance(double tolerance);
+  /// The residual the last solve left relative to its right-hand side: true (direct: 0, its
+  /// round-off; lagged-lu) or preconditioned (fieldsplit, ilu).
+  double lastResidualRatio() const;
   /// LU factorizations so far (direct and lagged-lu; other kinds: preconditioner setups).
   int factorizations() const;
 
