@@ -7,6 +7,7 @@
 //
 //   systole-bench-fluid-2d --case flap|turek-hron --mesh FILE [--steps 30] [--iterations 2]
 //                          [--dt S] [--linear direct,lagged-lu] [--csv FILE] [--petsc "OPTIONS"]
+//                          [--newton-tolerance 1e-4] [--lagged-iterations 4]  (lagged-lu's)
 //
 // flap: the perpendicular-flap fluid (ρ 1, μ 1, uniform inflow 10 m/s, starting at 10 m/s,
 // Δt 0.01), the flap bending x = 0.2 m sin(πt/1.5) (y/1 m)². turek-hron: FSI3's fluid (ρ 1000,
@@ -112,7 +113,8 @@ int main(int argc, char** argv) {
   try {
     std::string caseName = "flap", meshFile, linears = "direct,lagged-lu", csv, petsc;
     int steps = 30, iterations = 2;
-    double dt = 0;
+    double dt = 0, newtonTolerance = 0;
+    int laggedIterations = 0;
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string key = argv[i], value = argv[i + 1];
       if (key == "--case") caseName = value;
@@ -123,6 +125,8 @@ int main(int argc, char** argv) {
       else if (key == "--linear") linears = value;
       else if (key == "--csv") csv = value;
       else if (key == "--petsc") petsc = value;
+      else if (key == "--newton-tolerance") newtonTolerance = std::stod(value);
+      else if (key == "--lagged-iterations") laggedIterations = std::stoi(value);
       else throw ConfigError("unknown option " + key);
     }
     if (meshFile.empty()) throw ConfigError("--mesh FILE is required");
@@ -150,6 +154,8 @@ int main(int argc, char** argv) {
       NavierStokesSettings settings = c.settings;
       settings.linear.kind = linearKind(name);
       settings.linear.extraOptions = petsc;
+      if (newtonTolerance > 0) settings.linear.newtonTolerance = newtonTolerance;
+      if (laggedIterations > 0) settings.linear.laggedIterations = laggedIterations;
       NavierStokesSolver solver(mesh, settings);
       Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
       Totals totals;

@@ -264,20 +264,15 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
                       : Eigen::Matrix3Xd((a1 * state_.velocity + a2 * state_.previousVelocity) / dt);
 
   const FlowState before = state_;
-  // Newton and Picard start from the best guess at hand (only the iteration count depends on
-  // it): a repeated step (the next implicit coupling iteration of a window) from the last one's
-  // answer, a new step from the linear extrapolation of the last two levels.
+  // A repeated step (the next implicit coupling iteration of a window) starts Newton or Picard
+  // from the last one's answer, which solves a nearby problem: only the iteration count depends
+  // on it. (A new step does not extrapolate the last two levels: after an impulsive start that
+  // guess has steep wall gradients whose Newton term made the Jacobian nearly singular, and
+  // Newton diverged where it converges from the last state: the moving-wall channel test.)
   const bool iterative = settings_.model == FlowModel::NavierStokes && level.advecting.size() == 0;
-  const bool repeated = lastAnswer_.size() == unknownCount() && lastStart_ == state_.step &&
-                        lastStartTime_ == state_.time && lastDt_ == dt;
-  if (iterative && repeated) {
+  if (iterative && lastAnswer_.size() == unknownCount() && lastStart_ == state_.step &&
+      lastStartTime_ == state_.time && lastDt_ == dt)
     level.guess = lastAnswer_;
-  } else if (iterative && state_.previousDt > 0 && state_.previousVelocity.size() > 0 &&
-             state_.previousPressure.size() == state_.pressure.size()) {
-    const double omega = dt / state_.previousDt;
-    level.guess = pack((1 + omega) * state_.velocity - omega * state_.previousVelocity,
-                       (1 + omega) * state_.pressure - omega * state_.previousPressure);
-  }
   // Lumped outlet models take the previous step's outflow (explicit in Q, stated in the header).
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b) {
     const auto& c = settings_.boundaries[b];
@@ -292,7 +287,13 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
   state_.vertices = newVertices;
   StepReport report;
   try {
-    report = solve(level);
+    try {
+      report = solve(level);
+    } catch (const DataError&) {
+      if (level.guess.size() == 0) throw;
+      level.guess.resize(0); // the iteration failed from the guess: once more from the state
+      report = solve(level);
+    }
   } catch (...) {
     state_ = before;
     throw;

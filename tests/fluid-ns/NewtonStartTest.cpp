@@ -1,6 +1,6 @@
 // Newton's first iterate (NavierStokesSolver::step): a step repeated from its start, as the next
-// implicit coupling iteration of a window does, starts from the last answer; a new step from the
-// linear extrapolation of the last two levels. Only the iteration count may change.
+// implicit coupling iteration of a window does, starts from the last answer. Only the iteration
+// count may change.
 #include "FlowSetups.hpp"
 #include "TestMeshes.hpp"
 
@@ -10,7 +10,7 @@
 
 using namespace systole::fluid::ns;
 
-TEST_CASE("Newton: a repeated step starts from its last answer, a new one from the trend") {
+TEST_CASE("Newton: a repeated step starts from its last answer") {
   NavierStokesSettings settings;
   settings.density = 1000.0;
   settings.viscosity = 1.0;
