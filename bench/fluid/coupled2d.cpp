@@ -1,9 +1,9 @@
 // systole-bench-fluid-2d: wall time per Taylor–Hood fluid solve on a 2D scene mesh as an implicit
-// coupling sees it: every window solved `--iterations` times from its start, the interface a
-// little off in all but the last (a prescribed swing; the mesh follows by harmonic extension),
-// once per linear solver given. Prints per solver the ms per solve and its split, Newton and
-// GMRES iterations and LU factorizations per solve, and how far its final state is from the
-// first solver's (relative max norm).
+// coupling sees it: every window solved `--iterations` times from its start, the interface's
+// increment a little off in all but the last (a prescribed swing; the mesh follows by harmonic
+// extension), once per linear solver given. Prints per solver the ms per solve and its split,
+// Newton and GMRES iterations and LU factorizations per solve, and how far its final state is
+// from the first solver's (relative max norm).
 //
 //   systole-bench-fluid-2d --case flap|turek-hron --mesh FILE [--steps 30] [--iterations 2]
 //                          [--dt S] [--linear direct,lagged-lu] [--csv FILE] [--petsc "OPTIONS"]
@@ -163,10 +163,14 @@ int main(int argc, char** argv) {
         const FlowState start = solver.state();
         for (int k = 0; k < iterations; ++k) {
           if (k > 0) solver.setState(start);
-          const double off = 1.0 + 0.02 * (iterations - 1 - k); // the coupling's earlier guesses
+          // The coupling's earlier guesses miss the window's interface increment by 5 %, then
+          // 0.5 %, ...: a predictor's error shrunk by each iteration.
+          const double off = k + 1 == iterations ? 1.0 : 1.0 + 0.05 * std::pow(0.1, k);
           Eigen::Matrix3Xd boundary = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
           for (const int v : interface)
-            boundary.col(v) = off * c.displacement(mesh.points.col(v), n * c.dt);
+            boundary.col(v) = c.displacement(mesh.points.col(v), (n - 1) * c.dt) +
+                              off * (c.displacement(mesh.points.col(v), n * c.dt) -
+                                     c.displacement(mesh.points.col(v), (n - 1) * c.dt));
           const Eigen::Matrix3Xd displacement = motion.solve(boundary, previous);
           const StepReport report = solver.step(c.dt, mesh.points + displacement);
           if (n > 1) totals.add(report); // the first window holds the one-off setup
