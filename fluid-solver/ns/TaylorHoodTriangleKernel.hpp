@@ -2,9 +2,12 @@
 // The 2D Taylor–Hood element of TaylorHoodKernel<2> (same residual, Jacobian and local order),
 // evaluated from reference-element integrals instead of a quadrature loop. On a straight triangle
 // every term is a fixed reference integral times the cell's geometry (∇λ_k, det) and its nodal
-// fields, so a cell costs a few small dense products: the Jacobian assembly of the Turek–Hron
-// mesh went from 13 to ~6 ms. The tables are integrated once by the same degree-5 rule, which
-// is exact for all of them, so both kernels agree to round-off (tests/fluid-ns).
+// fields, so a cell costs a few small dense products. Measured (bench/fluid/coupled2d.cpp, a
+// loaded 2-core machine): residual + Jacobian per Newton iteration on the Turek–Hron mesh 13.2 →
+// 11.8 ms, flap 2.4 → 2.1 ms; what is left is mostly the scatter and zeroing the matrix (perf:
+// this kernel 2.6 % of a lagged-lu step, the cell loop 4.9 %, memset 3.3 %). The tables are
+// integrated once by the same degree-5 rule, which is exact for all of them, so both kernels
+// agree to round-off (tests/fluid-ns).
 #include "fluid-solver/ns/CellKernel.hpp"
 
 #include <Eigen/Dense>
