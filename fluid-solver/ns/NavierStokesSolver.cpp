@@ -340,8 +340,7 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   applyDirichlet(fixed, x, residual, true);
   const double initialResidual = residual.lpNorm<Eigen::Infinity>();
   const int factorizations = linearSolver_ ? linearSolver_->factorizations() : 0;
-  if (linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu)
-    linearSolver_->setRelativeTolerance(linear ? 0.0 : settings_.linear.newtonTolerance);
+  const bool lagged = linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu;
   // Newton with a direct or lagged LU knows how well each linear solve went (stop test below).
   const bool predict = !linear && settings_.linearization == Linearization::Newton &&
                        linearSolver_ && (settings_.linear.kind == LinearSolverKind::Direct ||
@@ -362,6 +361,12 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
       for (int row = 0; row < unknownCount(); ++row)
         if (!std::isnan(fixed[row])) guess[row] = fixed[row] - x[row]; // the identity rows
     }
+    // Lagged LU inside Newton: loose at first (Newton corrects it), tighter later, where what a
+    // solve leaves decides whether the stop test below can end the iteration.
+    if (lagged)
+      linearSolver_->setRelativeTolerance(linear           ? 0.0
+                                          : iteration == 1 ? settings_.linear.newtonTolerance
+                                                           : 1e-1 * settings_.linear.newtonTolerance);
     // Later Newton iterations of a step change the matrix little: the field split keeps the
     // first iteration's preconditioner (its setup is a large share of a 3D solve).
     report.linearIterations +=

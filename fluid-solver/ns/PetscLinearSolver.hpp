@@ -39,9 +39,10 @@ struct LinearSolverSettings {
   double relativeTolerance = 1e-10;
   int maxIterations = 1000;
   int laggedIterations = 4;         ///< lagged-lu: more GMRES iterations refactor
-  /// lagged-lu inside Newton: the iteration corrects what the linear solve leaves, so a loose
-  /// tolerance costs no Newton iteration (flap bench: still 3 per step, states within 1e-12 of
-  /// direct's) and keeps one factorization for ~7 solves instead of ~1.
+  /// lagged-lu inside Newton, first iteration (later ones: a tenth of it): Newton corrects what
+  /// the linear solve leaves, so a loose tolerance costs no Newton iteration (flap bench: states
+  /// within 1e-12 of direct's) and keeps one factorization for ~10 solves instead of ~1; tighter
+  /// later, so that the stop test can end the iteration (flap: 2.93 → 2.57 per step).
   double newtonTolerance = 1e-4;
 
   std::string extraOptions;         ///< PETSc options, without the solver's prefix
