@@ -2,8 +2,10 @@
 // the LU of an earlier one. Its Taylor–Hood answers equal the direct solve's to the nonlinear
 // tolerance, with far fewer factorizations; a matrix that changes a lot is refactored.
 #include "FlowSetups.hpp"
+#include "SceneSettings.hpp"
 #include "TestMeshes.hpp"
 
+#include "fluid-solver/ns/FluidRunner.hpp"
 #include "fluid-solver/ns/NavierStokesSolver.hpp"
 #include "fluid-solver/ns/PetscLinearSolver.hpp"
 
@@ -114,4 +116,16 @@ TEST_CASE("Lagged LU: a matrix that changes a lot is refactored, a small change 
   CHECK(solve() == 2); // GMRES gave up within the allowed iterations: refactored at once
   fill(3.0, -50.01);
   CHECK(solve() == 2);
+}
+
+TEST_CASE("Lagged LU: the scene key, and the default of Taylor-Hood on triangles") {
+  const std::string walls = "  density: 1\n  viscosity: 1\n  boundaries: {wall: {type: wall}}\n";
+  CHECK(test::readSettings(walls + "  linear-solver: lagged-lu\n").flow.linear.kind ==
+        LinearSolverKind::LaggedLu);
+  const FluidRunner taylorHood(test::readSettings(walls), test::box(2, 0.25));
+  CHECK(taylorHood.settings().flow.linear.kind == LinearSolverKind::LaggedLu);
+  const FluidRunner p1(test::readSettings(walls + "  element: p1p1\n"), test::box(2, 0.25));
+  CHECK(p1.settings().flow.linear.kind == LinearSolverKind::Direct);
+  const FluidRunner given(test::readSettings(walls + "  linear-solver: direct\n"), test::box(2, 0.25));
+  CHECK(given.settings().flow.linear.kind == LinearSolverKind::Direct);
 }
