@@ -149,7 +149,8 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
       throw ConfigError("fluid: linear-solver fieldsplit with element p1p1 runs on one rank only; "
                         "use ilu or direct");
     const std::string options =
-        settings_.linear.kind == LinearSolverKind::Direct
+        settings_.linear.kind == LinearSolverKind::Direct ||
+                settings_.linear.kind == LinearSolverKind::LaggedLu // a lagged LU on one rank only
             ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
         : settings_.linear.kind == LinearSolverKind::Ilu
             ? "-ksp_type gmres -ksp_gmres_restart 100 -pc_type bjacobi -sub_pc_type ilu"
@@ -202,11 +203,12 @@ void NavierStokesSolver::checkCells(const Eigen::Matrix3Xd& vertices) const {
   }
 }
 
-Eigen::VectorXd NavierStokesSolver::packState() const {
+Eigen::VectorXd NavierStokesSolver::pack(const Eigen::Matrix3Xd& velocity,
+                                         const Eigen::VectorXd& pressure) const {
   const int nodes = space_.nodeCount();
   Eigen::VectorXd x(unknownCount());
-  for (int i = 0; i < dim_; ++i) x.segment(i * nodes, nodes) = state_.velocity.row(i).transpose();
-  x.tail(mesh_.vertexCount()) = state_.pressure;
+  for (int i = 0; i < dim_; ++i) x.segment(i * nodes, nodes) = velocity.row(i).transpose();
+  x.tail(mesh_.vertexCount()) = pressure;
   return x;
 }
 
@@ -262,6 +264,15 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
                       : Eigen::Matrix3Xd((a1 * state_.velocity + a2 * state_.previousVelocity) / dt);
 
   const FlowState before = state_;
+  // A repeated step (the next implicit coupling iteration of a window) starts Newton or Picard
+  // from the last one's answer, which solves a nearby problem: only the iteration count depends
+  // on it. (A new step does not extrapolate the last two levels: after an impulsive start that
+  // guess has steep wall gradients whose Newton term made the Jacobian nearly singular, and
+  // Newton diverged where it converges from the last state: the moving-wall channel test.)
+  const bool iterative = settings_.model == FlowModel::NavierStokes && level.advecting.size() == 0;
+  if (iterative && lastAnswer_.size() == unknownCount() && lastStart_ == state_.step &&
+      lastStartTime_ == state_.time && lastDt_ == dt)
+    level.guess = lastAnswer_;
   // Lumped outlet models take the previous step's outflow (explicit in Q, stated in the header).
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b) {
     const auto& c = settings_.boundaries[b];
@@ -276,11 +287,21 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
   state_.vertices = newVertices;
   StepReport report;
   try {
-    report = solve(level);
+    try {
+      report = solve(level);
+    } catch (const DataError&) {
+      if (level.guess.size() == 0) throw;
+      level.guess.resize(0); // the iteration failed from the guess: once more from the state
+      report = solve(level);
+    }
   } catch (...) {
     state_ = before;
     throw;
   }
+  lastAnswer_ = packState();
+  lastStart_ = before.step;
+  lastStartTime_ = before.time;
+  lastDt_ = dt;
   state_.time = level.time;
   state_.step += 1;
   state_.previousDt = dt;
@@ -293,7 +314,7 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
 StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   const auto start = std::chrono::steady_clock::now();
   StepReport report;
-  Eigen::VectorXd x = packState();
+  Eigen::VectorXd x = level.guess.size() > 0 ? level.guess : packState();
   const Eigen::VectorXd fixed = dirichletValues(level);
   // Semi-implicit steps are linear (the convecting velocity is given); a steady solve has no
   // earlier levels to extrapolate from and iterates as Picard.
@@ -318,6 +339,13 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   }
   applyDirichlet(fixed, x, residual, true);
   const double initialResidual = residual.lpNorm<Eigen::Infinity>();
+  const int factorizations = linearSolver_ ? linearSolver_->factorizations() : 0;
+  const bool lagged = linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu;
+  // Newton with a direct or lagged LU knows how well each linear solve went (stop test below).
+  const bool predict = !linear && settings_.linearization == Linearization::Newton &&
+                       linearSolver_ && (settings_.linear.kind == LinearSolverKind::Direct ||
+                                         settings_.linear.kind == LinearSolverKind::LaggedLu);
+  double lastDu = 0.0, lastDp = 0.0; // the previous iteration's updates
   for (int iteration = 1;; ++iteration) {
     // A semi-implicit step starts its Krylov solve from the extrapolated state (the convecting
     // velocity and the pressure trend) instead of the last one: the same tolerance, relative to
@@ -333,6 +361,12 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
       for (int row = 0; row < unknownCount(); ++row)
         if (!std::isnan(fixed[row])) guess[row] = fixed[row] - x[row]; // the identity rows
     }
+    // Lagged LU inside Newton: loose at first (Newton corrects it), tighter later, where what a
+    // solve leaves decides whether the stop test below can end the iteration.
+    if (lagged)
+      linearSolver_->setRelativeTolerance(linear           ? 0.0
+                                          : iteration == 1 ? settings_.linear.newtonTolerance
+                                                           : 1e-1 * settings_.linear.newtonTolerance);
     // Later Newton iterations of a step change the matrix little: the field split keeps the
     // first iteration's preconditioner (its setup is a large share of a 3D solve).
     report.linearIterations +=
@@ -374,7 +408,21 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
     const bool smallUpdate = du <= tol * std::max(u, 1e-300) &&
                              dp <= tol * std::max(pressureScale, 1e-300);
     const bool smallResidual = residual.lpNorm<Eigen::Infinity>() <= tol * initialResidual;
-    if (linear || smallUpdate || smallResidual || (du == 0 && dp == 0)) break;
+    // The update measures the last iterate's error, not this one's: Newton's next update is
+    // about θ² times this one (θ the last contraction) plus what the linear solve left. When
+    // that, with a margin of 10, is within the tolerance, the iteration that would only show it
+    // is skipped (on the flap's coupling iterations: 1e-13 updates after 1e-9 ones).
+    bool predicted = false;
+    if (predict && iteration > 1 && lastDu > 0 && lastDp > 0) {
+      const double thetaU = du / lastDu, thetaP = dp / lastDp;
+      const double left = linearSolver_->lastResidualRatio();
+      predicted = thetaU < 0.1 && thetaP < 0.1 &&
+                  10 * (thetaU * thetaU + left) * du <= tol * u &&
+                  10 * (thetaP * thetaP + left) * dp <= tol * pressureScale;
+    }
+    lastDu = du;
+    lastDp = dp;
+    if (linear || smallUpdate || smallResidual || predicted || (du == 0 && dp == 0)) break;
     if (!std::isfinite(du) || iteration >= settings_.maxNonlinearIterations)
       throw DataError("fluid step " + std::to_string(state_.step + 1) + " (t = " +
                       std::to_string(level.time) + " s): nonlinear iteration did not converge in " +
@@ -388,6 +436,7 @@ StepReport NavierStokesSolver::solve(const TimeLevel& level) {
   }
   unpackState(x);
   lastResidual_ = raw;
+  if (linearSolver_) report.factorizations = linearSolver_->factorizations() - factorizations;
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
