@@ -6,9 +6,11 @@
 # comments and docs/fsi-scene.md first); what differs: mean inflow Ū = 2 m/s (peak 3), ramped
 # U(t) = U (1 - cos(πt/2))/2 for t < 2 s; flag ρs = 1000 kg/m³, μs = 2e6 Pa, νs = 0.4
 # (E = 5.6e6), Saint Venant–Kirchhoff. Δt = 2 ms (about 50 steps per period of ux(A)) to
-# t = 8 s; the oscillation grows from t ≈ 2.5 s and is periodic from about 5 s.
+# t = 7 s; the quantities come from t >= 6 s (five periods of uy). Measured on the coarse mesh
+# (meshes/fluid/turek-hron-fluid-coarse.geo): the oscillation grows from t ≈ 3.4 s and is
+# periodic from 5 s; every window converged, 5.1 IQN-ILS iterations per window.
 #
-#     scripts/run configs/turek-hron-fsi3.yaml        (hours on 2 cores: see the README)
+#     scripts/run configs/turek-hron-fsi3.yaml        (about an hour on 2 cores: see the README)
 #     scripts/validate turek-hron --cases fsi3
 #
 # Outputs in out/turek-hron-fsi3/: as FSI1's; quantities.csv holds the mean, amplitude and
@@ -22,7 +24,7 @@ effects: [inertia, convection, viscosity, wall-elasticity]
 
 time:
   window: 0.002 # [s]
-  end: 8.0      # [s]
+  end: 7.0      # [s]
 
 participants:
   Fluid:
@@ -76,20 +78,20 @@ output:
   dir: out/turek-hron-fsi3
   watch:
     - {name: A, mesh: Solid-Flag, point: [0.6, 0.2, 0]}
-  # The benchmark's quantities over the periodic state (t >= 7.0 s), against Turek & Hron's
+  # The benchmark's quantities over the periodic state (t >= 6.0 s), against Turek & Hron's
   # finest level: mean and amplitude from the last period (max + min) / 2 and (max - min) / 2,
   # frequency over the last 3 periods. Tolerances where the scene's targets are (uy amplitude,
   # the frequencies and the drag mean 5 %, the lift amplitude 10 %); the others are reported.
   quantities:
-    - {name: ux-mean, file: watch-A.csv, column: Displacement_x, reduce: mean, from: 7.0, scale: 1000, reference: -2.69}
-    - {name: ux-amplitude, file: watch-A.csv, column: Displacement_x, reduce: amplitude, from: 7.0, scale: 1000, reference: 2.53}
-    - {name: ux-frequency, file: watch-A.csv, column: Displacement_x, reduce: frequency, from: 7.0, periods: 3, reference: 10.9, tolerance: 0.05}
-    - {name: uy-mean, file: watch-A.csv, column: Displacement_y, reduce: mean, from: 7.0, scale: 1000, reference: 1.48}
-    - {name: uy-amplitude, file: watch-A.csv, column: Displacement_y, reduce: amplitude, from: 7.0, scale: 1000, reference: 34.38, tolerance: 0.05}
-    - {name: uy-frequency, file: watch-A.csv, column: Displacement_y, reduce: frequency, from: 7.0, periods: 3, reference: 5.3, tolerance: 0.05}
-    - {name: drag-mean, file: fluid/forces-body.csv, column: fx, reduce: mean, from: 7.0, reference: 457.3, tolerance: 0.05}
-    - {name: drag-amplitude, file: fluid/forces-body.csv, column: fx, reduce: amplitude, from: 7.0, reference: 22.66}
-    - {name: drag-frequency, file: fluid/forces-body.csv, column: fx, reduce: frequency, from: 7.0, periods: 3, reference: 10.9}
-    - {name: lift-mean, file: fluid/forces-body.csv, column: fy, reduce: mean, from: 7.0, reference: 2.22}
-    - {name: lift-amplitude, file: fluid/forces-body.csv, column: fy, reduce: amplitude, from: 7.0, reference: 149.78, tolerance: 0.1}
-    - {name: lift-frequency, file: fluid/forces-body.csv, column: fy, reduce: frequency, from: 7.0, periods: 3, reference: 5.3}
+    - {name: ux-mean, file: watch-A.csv, column: Displacement_x, reduce: mean, from: 6.0, scale: 1000, reference: -2.69}
+    - {name: ux-amplitude, file: watch-A.csv, column: Displacement_x, reduce: amplitude, from: 6.0, scale: 1000, reference: 2.53}
+    - {name: ux-frequency, file: watch-A.csv, column: Displacement_x, reduce: frequency, from: 6.0, periods: 3, reference: 10.9, tolerance: 0.05}
+    - {name: uy-mean, file: watch-A.csv, column: Displacement_y, reduce: mean, from: 6.0, scale: 1000, reference: 1.48}
+    - {name: uy-amplitude, file: watch-A.csv, column: Displacement_y, reduce: amplitude, from: 6.0, scale: 1000, reference: 34.38, tolerance: 0.05}
+    - {name: uy-frequency, file: watch-A.csv, column: Displacement_y, reduce: frequency, from: 6.0, periods: 3, reference: 5.3, tolerance: 0.05}
+    - {name: drag-mean, file: fluid/forces-body.csv, column: fx, reduce: mean, from: 6.0, reference: 457.3, tolerance: 0.05}
+    - {name: drag-amplitude, file: fluid/forces-body.csv, column: fx, reduce: amplitude, from: 6.0, reference: 22.66}
+    - {name: drag-frequency, file: fluid/forces-body.csv, column: fx, reduce: frequency, from: 6.0, periods: 3, reference: 10.9}
+    - {name: lift-mean, file: fluid/forces-body.csv, column: fy, reduce: mean, from: 6.0, reference: 2.22}
+    - {name: lift-amplitude, file: fluid/forces-body.csv, column: fy, reduce: amplitude, from: 6.0, reference: 149.78, tolerance: 0.1}
+    - {name: lift-frequency, file: fluid/forces-body.csv, column: fy, reduce: frequency, from: 6.0, periods: 3, reference: 5.3}
