@@ -5,10 +5,12 @@
 // Newton and GMRES iterations and LU factorizations per solve, and how far its final state is
 // from the first solver's (relative max norm).
 //
-//   systole-bench-fluid-2d --case flap|turek-hron --mesh FILE [--steps 30] [--iterations 2]
+//   systole-bench-fluid-2d [--case flap|turek-hron] [--mesh FILE] [--steps 30] [--iterations 2]
 //                          [--dt S] [--linear direct,lagged-lu] [--csv FILE] [--petsc "OPTIONS"]
 //                          [--newton-tolerance 1e-4] [--lagged-iterations 4]  (lagged-lu's)
 //
+// The mesh defaults to the case's shipped one (meshes/fluid/perpendicular-flap-fluid.geo,
+// meshes/fluid/turek-hron-fluid-coarse.geo).
 // flap: the perpendicular-flap fluid (ρ 1, μ 1, uniform inflow 10 m/s, starting at 10 m/s,
 // Δt 0.01), the flap bending x = 0.2 m sin(πt/1.5) (y/1 m)². turek-hron: FSI3's fluid (ρ 1000,
 // μ 1, parabolic inflow peak 3 m/s ramped over 0.05 s, Δt 1e-3), the flag swinging
@@ -129,7 +131,9 @@ int main(int argc, char** argv) {
       else if (key == "--lagged-iterations") laggedIterations = std::stoi(value);
       else throw ConfigError("unknown option " + key);
     }
-    if (meshFile.empty()) throw ConfigError("--mesh FILE is required");
+    if (meshFile.empty())
+      meshFile = std::string(SYSTOLE_SOURCE_DIR) + (caseName == "turek-hron" ? "/meshes/fluid/turek-hron-fluid-coarse.geo"
+                                                                             : "/meshes/fluid/perpendicular-flap-fluid.geo");
     const FluidMesh mesh = readGmshFile(meshFile);
     Case c = makeCase(caseName);
     if (dt > 0) c.dt = dt;
