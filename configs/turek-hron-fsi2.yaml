@@ -8,7 +8,12 @@
 # ±0.08 m: large deformation, and the fluid's mesh follows it (harmonic mesh motion).
 # Δt = 2 ms to t = 15 s; the oscillation builds up from t ≈ 4 s and is periodic well before 13 s.
 #
-#     scripts/run configs/turek-hron-fsi2.yaml        (hours on 2 cores: see the README)
+#     scripts/run configs/turek-hron-fsi2.yaml        (about an hour on 2 cores)
+#
+# Known problem: on the coarse fluid mesh the run stops at t = 8.4 s, in the first window after
+# the swing reached ±58 mm (the reference is ±80.6), with the solid's Newton failing to converge
+# (with UMFPACK; CHOLMOD reports a matrix that is not positive definite); the fluid's mesh
+# quality had dropped to a minimum Jacobian of 0.23 by then. Not yet run on the default mesh.
 #     scripts/validate turek-hron --cases fsi2
 #
 # Outputs in out/turek-hron-fsi2/: as FSI1's; quantities.csv holds the mean, amplitude and

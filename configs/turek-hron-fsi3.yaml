@@ -6,9 +6,10 @@
 # comments and docs/fsi-scene.md first); what differs: mean inflow Ū = 2 m/s (peak 3), ramped
 # U(t) = U (1 - cos(πt/2))/2 for t < 2 s; flag ρs = 1000 kg/m³, μs = 2e6 Pa, νs = 0.4
 # (E = 5.6e6), Saint Venant–Kirchhoff. Δt = 2 ms (about 50 steps per period of ux(A)) to
-# t = 7 s; the quantities come from t >= 6 s (five periods of uy). Measured on the coarse mesh
-# (meshes/fluid/turek-hron-fluid-coarse.geo): the oscillation grows from t ≈ 3.4 s and is
-# periodic from 5 s; every window converged, 5.1 IQN-ILS iterations per window.
+# t = 7 s; the quantities come from t >= 6 s (five periods of uy). Measured on this mesh: the
+# oscillation grows from t ≈ 3 s and is periodic from 4.5 s; every window converged with 5.3
+# IQN-ILS iterations per window; uy amplitude, frequencies, drag mean and lift amplitude within
+# 3.3 %, 3.1 %, 1.2 % and 6.3 % of the reference (63 min on 2 cores shared with other runs).
 #
 #     scripts/run configs/turek-hron-fsi3.yaml        (about an hour on 2 cores: see the README)
 #     scripts/validate turek-hron --cases fsi3
