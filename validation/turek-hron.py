@@ -23,11 +23,16 @@ import yaml  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SYSTOLE = os.path.join(ROOT, "build", "bin", "systole")
 OUT = os.path.join(ROOT, "out", "validation")
-CASES = ["fsi1", "fsi2", "fsi3"]
+SCENES = {
+    "fsi1": "configs/turek-hron-fsi1.yaml",
+    "fsi2": "configs/turek-hron-fsi2.yaml",
+    "fsi3": "configs/turek-hron-fsi3.yaml",
+}
+CASES = list(SCENES)
 
 
 def scene_of(case):
-    return os.path.join(ROOT, "configs", f"turek-hron-{case}.yaml")
+    return os.path.join(ROOT, SCENES[case])
 
 
 def output_dir(scene):

@@ -42,8 +42,10 @@ std::string scene(const std::string& dir, const std::string& extraSetting, doubl
   return path;
 }
 
-int run(const std::string& arguments, const std::string& log) {
-  const int status = std::system(("timeout 100 " + kBin + " " + arguments + " > " + log + " 2>&1").c_str());
+// `workDir`: the directory the process runs in (default: the test's own).
+int run(const std::string& arguments, const std::string& log, const std::string& workDir = ".") {
+  const int status = std::system(
+      ("cd " + workDir + " && timeout 100 " + kBin + " " + arguments + " > " + log + " 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -115,4 +117,32 @@ TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 
   CHECK(missing.find("chanel.geo (a relative path is taken from the scene file's directory)") !=
         std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("systole-fluid --standalone runs the shipped configs/fluid-channel-standalone.yaml as it is") {
+  // Its output dir (out/fluid-channel-standalone) is relative to the working directory: run it in
+  // a fresh one. 20 steps of 5 ms, the inlet pulsing about 0.3 m/s peak.
+  const std::string dir = std::filesystem::temp_directory_path() /
+                          ("systole-fluid-channel-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string scenePath = SYSTOLE_SOURCE_DIR "/configs/fluid-channel-standalone.yaml";
+  REQUIRE(run("--standalone " + scenePath, dir + "/log.txt", dir) == 0);
+  const std::string out = dir + "/out/fluid-channel-standalone";
+  CHECK(std::filesystem::exists(out + "/fluid.xdmf"));
+  for (const char* watch : {"mid", "outlet"}) {
+    INFO(watch);
+    std::ifstream csv(out + "/watch-" + watch + ".csv");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(csv, line);) lines.push_back(line);
+    REQUIRE(lines.size() == 22); // header, t = 0 and 20 steps
+    std::istringstream row(lines.back());
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+    REQUIRE(values.size() == 4);
+    CHECK(values[0] == Approx(0.1));
+    CHECK(values[1] > 0.0); // forward flow on the axis, below the inlet's pulse peak 0.45
+    CHECK(values[1] < 0.45);
+    for (double v : values) CHECK(std::isfinite(v));
+  }
 }

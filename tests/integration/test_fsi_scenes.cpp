@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <numeric>
@@ -90,6 +91,24 @@ void checkForceBalance(const std::string& out) {
 
 std::string summaryOf(const Finished& run) { return run.out.substr(run.out.find("scene ")); }
 
+/// A Turek–Hron scene's first `windows` windows (to `end` s) on the coarse mesh, no field output
+/// or quantities: every window converges, at most 7 iterations per window, forces balance.
+void runFirstWindows(const std::string& config, const std::string& end, std::size_t windows) {
+  const std::string out = freshDir("fsi-" + std::filesystem::path(config).stem().string());
+  const std::string scene = sceneVariant(config, out,
+                                         {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
+                                          {"time.end", end},
+                                          {"participants.Fluid.settings.output.every", "0"},
+                                          {"participants.Solid.settings.output.fields-every", "0"},
+                                          {"output.quantities", "[]"}});
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  std::cout << summaryOf(run);
+  CHECK(meanIterations(out, windows) <= 7.0);
+  checkForceBalance(out);
+}
+
 } // namespace
 
 TEST_CASE("fsi: turek-hron-fsi1, coarse and short: steady uy, drag, lift within 15 %, forces balance",
@@ -97,7 +116,7 @@ TEST_CASE("fsi: turek-hron-fsi1, coarse and short: steady uy, drag, lift within 
   const std::string out = freshDir("fsi-turek-hron-fsi1");
   // t = 8 s: the ramp ends at 2 s and the flag has settled to ~1 % of its steady deflection.
   const std::string scene = sceneVariant(
-      "turek-hron-fsi1", out,
+      "configs/turek-hron-fsi1.yaml", out,
       {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
        {"time.end", "8.0"},
        {"participants.Fluid.settings.output.every", "0"},
@@ -123,35 +142,11 @@ TEST_CASE("fsi: turek-hron-fsi3, coarse, first windows: the added-mass case conv
           "[integration][fsi]") {
   // The flag as dense as the fluid: plain iteration diverges here; IQN-ILS must converge every
   // window in few iterations from the start (the flow is still slow, the added mass is not).
-  const std::string out = freshDir("fsi-turek-hron-fsi3");
-  const std::string scene = sceneVariant("turek-hron-fsi3", out,
-                                         {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
-                                          {"time.end", "0.1"},
-                                          {"participants.Fluid.settings.output.every", "0"},
-                                          {"participants.Solid.settings.output.fields-every", "0"},
-                                          {"output.quantities", "[]"}});
-  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
-  INFO(run.out << run.err);
-  REQUIRE(run.status.success());
-  std::cout << summaryOf(run);
-  CHECK(meanIterations(out, 50) <= 7.0);
-  checkForceBalance(out);
+  runFirstWindows("configs/turek-hron-fsi3.yaml", "0.1", 50);
 }
 
 TEST_CASE("fsi: turek-hron-fsi2, coarse, first windows: converges, forces balance", "[integration][fsi]") {
-  const std::string out = freshDir("fsi-turek-hron-fsi2");
-  const std::string scene = sceneVariant("turek-hron-fsi2", out,
-                                         {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
-                                          {"time.end", "0.05"},
-                                          {"participants.Fluid.settings.output.every", "0"},
-                                          {"participants.Solid.settings.output.fields-every", "0"},
-                                          {"output.quantities", "[]"}});
-  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
-  INFO(run.out << run.err);
-  REQUIRE(run.status.success());
-  std::cout << summaryOf(run);
-  CHECK(meanIterations(out, 25) <= 7.0);
-  checkForceBalance(out);
+  runFirstWindows("configs/turek-hron-fsi2.yaml", "0.05", 25);
 }
 
 TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations, peak within 15 %, "
@@ -159,7 +154,7 @@ TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations
   // The scene's own mesh (it is coarse already) to t = 1 s: past the tip's first peak (0.1991 m
   // at 0.75 s in the preCICE + OpenFOAM + deal.II reference).
   const std::string out = freshDir("fsi-perpendicular-flap");
-  const std::string scene = sceneVariant("perpendicular-flap", out,
+  const std::string scene = sceneVariant("configs/perpendicular-flap.yaml", out,
                                          {{"time.end", "1.0"},
                                           {"participants.Fluid.settings.output.every", "0"},
                                           {"participants.Solid.settings.output.fields-every", "0"},
@@ -193,7 +188,7 @@ TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations
 
 TEST_CASE("fsi: turek-hron-fsi1 as shipped: uy and drag within 1 %, lift within 3 %", "[.long][fsi]") {
   const std::string out = freshDir("fsi-long-turek-hron-fsi1");
-  const std::string scene = sceneVariant("turek-hron-fsi1", out, {});
+  const std::string scene = sceneVariant("configs/turek-hron-fsi1.yaml", out, {});
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 7000);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
@@ -210,7 +205,7 @@ TEST_CASE("fsi: turek-hron-fsi1 as shipped: uy and drag within 1 %, lift within 
 TEST_CASE("fsi: perpendicular-flap as shipped: peak, its time and the period against preCICE's run, "
           "at most 2 iterations per window", "[.long][fsi]") {
   const std::string out = freshDir("fsi-long-perpendicular-flap");
-  const std::string scene = sceneVariant("perpendicular-flap", out, {});
+  const std::string scene = sceneVariant("configs/perpendicular-flap.yaml", out, {});
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 3600);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

@@ -1,5 +1,5 @@
 #pragma once
-// A shipped scene (configs/NAME.yaml) made small for a test, without a second copy of it to keep
+// A shipped scene (e.g. configs/turek-hron-fsi1.yaml) made small for a test, without a second copy of it to keep
 // in step: the real file is loaded, the keys a test changes are set, and the result is written
 // into the test's directory. So CI runs the scene users run, on a coarser mesh and a shorter time.
 //   - `overrides`: dotted keys ("time.end", "participants.Fluid.settings.mesh") set to YAML text
@@ -46,10 +46,13 @@ inline std::string absoluteFrom(const std::filesystem::path& base, const std::st
 
 } // namespace detail
 
-inline std::string sceneVariant(const std::string& name, const std::string& dir,
+/// `config`: the scene's path in the source tree ("configs/NAME.yaml"); the variant is written to
+/// DIR/NAME.yaml and its path returned.
+inline std::string sceneVariant(const std::string& config, const std::string& dir,
                                 const std::vector<std::pair<std::string, std::string>>& overrides) {
-  const std::filesystem::path configs = source("configs");
-  YAML::Node scene = YAML::LoadFile((configs / (name + ".yaml")).string());
+  const std::filesystem::path file = source(config);
+  const std::filesystem::path configs = file.parent_path();
+  YAML::Node scene = YAML::LoadFile(file.string());
   const std::string outDir = scene["output"]["dir"].as<std::string>();
   for (auto participant : scene["participants"]) {
     YAML::Node settings = participant.second["settings"];
@@ -67,7 +70,7 @@ inline std::string sceneVariant(const std::string& name, const std::string& dir,
   }
   scene["output"]["dir"] = dir;
   for (const auto& [key, value] : overrides) detail::nodeAt(scene, key) = YAML::Load(value);
-  const std::string path = dir + "/" + name + ".yaml";
+  const std::string path = dir + "/" + file.filename().string();
   std::ofstream out(path);
   out << YAML::Dump(scene) << '\n';
   REQUIRE(out);
