@@ -10,10 +10,13 @@
 #
 #     scripts/run configs/turek-hron-fsi2.yaml        (about an hour on 2 cores)
 #
-# Known problem: on the coarse fluid mesh the run stops at t = 8.4 s, in the first window after
-# the swing reached ±58 mm (the reference is ±80.6), with the solid's Newton failing to converge
-# (with UMFPACK; CHOLMOD reports a matrix that is not positive definite); the fluid's mesh
-# quality had dropped to a minimum Jacobian of 0.23 by then. Not yet run on the default mesh.
+# What FSI2 needs beyond FSI1's set-up, both measured on the coarse fluid mesh (the run stopped
+# without them): a linear predictor (coupling.predictor), so a window's first fluid solve sees the
+# flag moving on instead of stopping dead (a pressure spike the heavy flag's Newton failed on at
+# t = 8.4 s), and incremental mesh motion (mesh-motion.incremental), each step's harmonic
+# extension solved on the previous step's mesh: from the reference mesh, the cells at the flag
+# tip's corners inverted at t = 9.17 s as the tip turned back from +81 mm; incremental, the
+# worst cell kept a third of its area.
 #     scripts/validate turek-hron --cases fsi2
 #
 # Outputs in out/turek-hron-fsi2/: as FSI1's; quantities.csv holds the mean, amplitude and
@@ -46,7 +49,7 @@ participants:
         walls: {type: wall}
         cylinder: {type: wall}
         flag: {type: wall}
-      mesh-motion: {method: harmonic}
+      mesh-motion: {method: harmonic, incremental: true}
       interface: {group: flag, write: force}
       output:
         dir: out/turek-hron-fsi2/fluid
@@ -75,6 +78,7 @@ coupling:
     - {data: Displacement, relative: 1.0e-6}
     - {data: Force, relative: 1.0e-5}
   max-iterations: 30
+  predictor: linear
   acceleration: {method: iqn-ils, data: [Displacement], initial-relaxation: 0.5, reuse-windows: 8}
 
 output:

@@ -140,6 +140,9 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
             ? MeshMotionMethod::Harmonic
             : MeshMotionMethod::LaplacianSmoothing;
     result.motion.stiffening = motion.number("stiffening", 1.0, Range::nonNegative());
+    result.motion.incremental = motion.boolean("incremental", false);
+    if (result.motion.incremental && result.motion.method != MeshMotionMethod::Harmonic)
+      motion.child("incremental").error("applies to method: harmonic only");
     result.motion.tolerance = motion.number("tolerance", 1e-4, Range::positive());
     result.motion.maxSweeps = static_cast<int>(motion.integer("max-sweeps", 100000, Range::atLeast(1)));
     motion.finish();

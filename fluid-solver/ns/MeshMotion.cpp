@@ -40,8 +40,15 @@ MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings
     }
 
   if (settings_.method != MeshMotionMethod::Harmonic) return;
+  factorize(Eigen::Matrix3Xd::Zero(3, mesh.vertexCount()));
+}
+
+void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
   // P1 Laplacian with stiffening (V_max / V_e)^χ, split into free and prescribed vertices.
+  const FluidMesh& mesh = mesh_;
+  const Eigen::Matrix3Xd points = mesh.points + base;
   factorization_ = std::make_unique<Factorization>();
+  base_ = base;
   auto& f = *factorization_;
   f.freeIndex.assign(mesh.vertexCount(), -1);
   for (int v = 0; v < mesh.vertexCount(); ++v)
@@ -57,7 +64,7 @@ MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings
     const auto& cell = mesh.cells[c];
     Eigen::MatrixXd J(d, d);
     for (int k = 0; k < d; ++k)
-      J.col(k) = (mesh.points.col(cell[k + 1]) - mesh.points.col(cell[0])).head(d);
+      J.col(k) = (points.col(cell[k + 1]) - points.col(cell[0])).head(d);
     volumes[c] = J.determinant() / (d == 2 ? 2.0 : 6.0);
     largest = std::max(largest, volumes[c]);
     Eigen::MatrixXd G(d + 1, d);
@@ -100,25 +107,30 @@ Eigen::Matrix3Xd MeshMotion::solve(const Eigen::Matrix3Xd& boundary,
                                    MeshMotionReport* report) const {
   if (settings_.method == MeshMotionMethod::Harmonic) {
     if (report) *report = MeshMotionReport{};
-    return harmonic(boundary);
+    return harmonic(boundary, previous);
   }
   return smooth(boundary, previous, report);
 }
 
-Eigen::Matrix3Xd MeshMotion::harmonic(const Eigen::Matrix3Xd& boundary) const {
+Eigen::Matrix3Xd MeshMotion::harmonic(const Eigen::Matrix3Xd& boundary,
+                                      const Eigen::Matrix3Xd& previous) const {
+  // Incremental: the extension of (boundary - previous) on the mesh at `previous`, plus previous.
+  const bool incremental = settings_.incremental && previous.size() == base_.size();
+  if (incremental && previous != base_) factorize(previous);
+  const Eigen::Matrix3Xd offset = incremental ? base_ : Eigen::Matrix3Xd::Zero(3, mesh_.vertexCount());
   const auto& f = *factorization_;
-  Eigen::Matrix3Xd result = Eigen::Matrix3Xd::Zero(3, mesh_.vertexCount());
+  Eigen::Matrix3Xd result = offset;
   Eigen::VectorXd prescribedValues = Eigen::VectorXd::Zero(mesh_.vertexCount());
   for (int component = 0; component < mesh_.dim; ++component) {
     for (int v = 0; v < mesh_.vertexCount(); ++v) {
-      prescribedValues[v] = prescribed_[v] ? boundary(component, v) : 0.0;
+      prescribedValues[v] = prescribed_[v] ? boundary(component, v) - offset(component, v) : 0.0;
       if (prescribed_[v]) result(component, v) = boundary(component, v);
     }
     if (f.freeVertices.empty()) continue;
     const Eigen::VectorXd rhs = -(f.coupling * prescribedValues);
     const Eigen::VectorXd interior = f.cholesky.solve(rhs);
     for (std::size_t i = 0; i < f.freeVertices.size(); ++i)
-      result(component, f.freeVertices[i]) = interior[static_cast<int>(i)];
+      result(component, f.freeVertices[i]) += interior[static_cast<int>(i)];
   }
   return result;
 }

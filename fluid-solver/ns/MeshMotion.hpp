@@ -10,7 +10,12 @@
 //                       stiffening k_e = (V_max / V_e)^χ on the reference mesh (Tezduyar et al.):
 //                       small cells, typically the boundary-layer ones, move almost rigidly. One
 //                       sparse Cholesky factorization (CHOLMOD), reused for every step. Faster and
-//                       more robust than the smoothing.
+//                       more robust than the smoothing. With `incremental`, each step instead
+//                       solves for its increment on the previous step's mesh, stiffened by that
+//                       mesh's cell volumes (one factorization per step, reused by the coupling
+//                       iterations of a window): a linear extension of the total displacement
+//                       shears the cells around a boundary that rotates far (the Turek–Hron
+//                       FSI2 flag's tip turns about 20°), the increments stay small.
 //
 // Every vertex on a boundary group is prescribed (zero unless given); the rest move.
 #include "fluid-solver/ns/FluidMesh.hpp"
@@ -27,6 +32,7 @@ struct MeshMotionSettings {
   double tolerance = 1e-4;  ///< smoothing: stop when max increment < tolerance × smallest edge
   int maxSweeps = 100000;   ///< smoothing: error beyond this many sweeps
   double stiffening = 1.0;  ///< harmonic: χ
+  bool incremental = false; ///< harmonic: on the previous step's mesh instead of the reference
 };
 
 struct MeshMotionReport {
@@ -53,7 +59,9 @@ public:
 private:
   Eigen::Matrix3Xd smooth(const Eigen::Matrix3Xd& boundary, const Eigen::Matrix3Xd& previous,
                           MeshMotionReport* report) const;
-  Eigen::Matrix3Xd harmonic(const Eigen::Matrix3Xd& boundary) const;
+  Eigen::Matrix3Xd harmonic(const Eigen::Matrix3Xd& boundary, const Eigen::Matrix3Xd& previous) const;
+  /// The stiffened Laplacian on the mesh displaced by `base`, factorized.
+  void factorize(const Eigen::Matrix3Xd& base) const;
 
   const FluidMesh& mesh_;
   MeshMotionSettings settings_;
@@ -61,7 +69,9 @@ private:
   double smallestEdge_ = 0.0;
   std::vector<std::vector<std::pair<int, double>>> neighbours_; // vertex → (neighbour, weight)
   struct Factorization;
-  std::unique_ptr<Factorization> factorization_;
+  // A cache: rebuilt by solve() when an incremental motion starts from a new previous step.
+  mutable std::unique_ptr<Factorization> factorization_;
+  mutable Eigen::Matrix3Xd base_; ///< the displacement the factorization's mesh has
 };
 
 } // namespace systole::fluid::ns

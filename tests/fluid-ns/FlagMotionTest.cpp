@@ -22,6 +22,13 @@
 //      down to −0.08: every step converges and keeps every cell positive. On a coarser mesh of
 //      the same geometry; the fine mesh of (a) is the [long] case (measured: 3–5 Newton
 //      iterations per step at Δt = T/40, the quality of the table at ±0.08).
+//  (c) The flag as it really moves: its sections turn with the slope θ = 2 A s / L (the tip by
+//      25° at A = 0.08) and its tip draws back (inextensible, u_x = -2 A² s³ / (3 L⁴)), swung
+//      0 → A → -A → 0 in 40 steps, on meshes/fluid/turek-hron-fluid-coarse.geo. The extension
+//      from the reference mesh squeezes the cells at the tip's corners (where the coupled FSI2
+//      run on that mesh inverted one at t = 9.17 s, swinging ±81 mm); the incremental extension
+//      (each step on the previous step's mesh) keeps them sound. Worst J over the swing:
+//        A = 0.08: 0.206 reference, 0.388 incremental;  A = 0.12: inverted, 0.197.
 #include "SceneSettings.hpp"
 #include "TestMeshes.hpp"
 
@@ -81,7 +88,55 @@ void swingFlag(FluidRunner& runner, double dt, int steps) {
   CHECK(runner.quality().minJacobian < 0.5); // it did reach the trough
 }
 
+FluidSceneSettings fsi2Incremental() {
+  FluidSceneSettings settings = fsi2(1.0);
+  settings.motion.incremental = true;
+  return settings;
+}
+
+// The flag bent with its sections turned: a point η above the centre line (y = 0.2) at
+// s = x − 0.25 along it moves to the bent line's point plus η rotated by the slope θ.
+Eigen::Vector3d turningBend(const Eigen::Vector3d& x, double amplitude) {
+  const double length = 0.35, s = std::max(0.0, x.x() - 0.25), eta = x.y() - 0.2;
+  const double theta = 2 * amplitude * s / (length * length);
+  const double along = -2 * amplitude * amplitude * s * s * s / (3 * std::pow(length, 4));
+  const double across = amplitude * (s / length) * (s / length);
+  return {along - eta * std::sin(theta), across + eta * (std::cos(theta) - 1), 0.0};
+}
+
+// The worst min volume ratio J over a swing 0 → 0.08 → −0.08 → 0 in `steps` steps, each step
+// starting from the last (as the fluid's steps do).
+double worstOverSwing(const FluidMesh& mesh, const MeshMotion& motion, int steps, double amplitude) {
+  Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+  double worst = 1.0;
+  for (int k = 1; k <= steps; ++k) {
+    const double a = amplitude * std::sin(2 * M_PI * k / steps);
+    Eigen::Matrix3Xd boundary = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+    for (int v : mesh.boundaryVertices("bar")) boundary.col(v) = turningBend(mesh.points.col(v), a);
+    previous = motion.solve(boundary, previous);
+    worst = std::min(worst, measureQuality(mesh, mesh.points + previous).minJacobian);
+  }
+  return worst;
+}
+
 } // namespace
+
+TEST_CASE("Flag motion: the incremental extension keeps the turning tip's cells sound") {
+  FluidMesh mesh = readGmshFile(std::string(SYSTOLE_SOURCE_DIR) + "/meshes/fluid/turek-hron-fluid-coarse.geo");
+  mesh.boundaries["bar"] = mesh.boundary("flag"); // the name fsi2() couples
+  std::map<double, std::pair<double, double>> worst; // amplitude → (reference, incremental)
+  for (const double amplitude : {0.08, 0.12}) {
+    worst[amplitude] = {worstOverSwing(mesh, MeshMotion(mesh, fsi2(1.0).motion), 40, amplitude),
+                        worstOverSwing(mesh, MeshMotion(mesh, fsi2Incremental().motion), 40, amplitude)};
+    std::printf("turning flag to %.2f m, coarse scene mesh: worst J %.3f from the reference mesh, %.3f incremental\n",
+                amplitude, worst[amplitude].first, worst[amplitude].second);
+  }
+  // Measured: 0.206 / 0.388 at 0.08 m; -0.209 (inverted) / 0.197 at 0.12 m.
+  CHECK(worst[0.08].second > 0.35);
+  CHECK(worst[0.08].first < 0.25);
+  CHECK(worst[0.12].first < 0.0);
+  CHECK(worst[0.12].second > 0.15);
+}
 
 TEST_CASE("Flag motion: harmonic extension quality at FSI2's amplitude, by stiffening") {
   const FluidMesh mesh = test::turekHronChannel(0.02, 0.003);

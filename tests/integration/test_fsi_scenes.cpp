@@ -217,3 +217,33 @@ TEST_CASE("fsi: perpendicular-flap as shipped: peak, its time and the period aga
     CHECK(q.at(name).pass);
   }
 }
+
+// FSI2 and FSI3 as shipped: about an hour each on 2 cores. Every window converges, the scene's
+// own targets pass (uy amplitude, the frequencies and the drag mean within 5 %, the lift
+// amplitude within 10 %) and the forces balance.
+static void runPeriodicAsShipped(const std::string& config, std::size_t windows, double iterations) {
+  const std::string out = freshDir("fsi-long-" + std::filesystem::path(config).stem().string());
+  const std::string scene = sceneVariant(config, out, {{"participants.Fluid.settings.output.every", "0"},
+                                                       {"participants.Solid.settings.output.fields-every", "0"}});
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 7000);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  std::cout << summaryOf(run);
+  CHECK(meanIterations(out, windows) <= iterations);
+  const auto q = readQuantities(out + "/quantities.csv");
+  for (const char* name : {"uy-amplitude", "uy-frequency", "ux-frequency", "drag-mean", "lift-amplitude"}) {
+    INFO(name << " = " << q.at(name).value << " against " << q.at(name).reference);
+    CHECK(q.at(name).pass);
+  }
+  checkForceBalance(out);
+}
+
+TEST_CASE("fsi: turek-hron-fsi2 as shipped: amplitudes, frequencies, drag within the targets",
+          "[.long][fsi]") {
+  runPeriodicAsShipped("configs/turek-hron-fsi2.yaml", 7500, 8.0);
+}
+
+TEST_CASE("fsi: turek-hron-fsi3 as shipped: amplitudes, frequencies, drag within the targets, "
+          "at most 7 iterations per window", "[.long][fsi]") {
+  runPeriodicAsShipped("configs/turek-hron-fsi3.yaml", 3500, 7.0);
+}
