@@ -25,6 +25,10 @@
 # the last 30 windows (300 columns; the default 50 columns hold only 5 windows: 9.2 iterations per
 # window instead of 6.6). Δt = 0.1 ms, 10 ms: the front reaches z = 40 mm at about 8.5 ms.
 #
+# The parallel variant (both solvers at once): coupling.scheme: parallel-implicit, IQN-ILS on
+# data [Displacement, Force] and both in the convergence list (the stability label runs it: 19
+# iterations per window on the coarse meshes, against 9 serial).
+#
 #     scripts/run configs/vessel-pressure-wave.yaml          (about a minute on 2 cores)
 #     scripts/validate vessel        the wave speed against Moens–Korteweg and Womersley, five
 #                                    wall stiffnesses, mesh and time-step study (validation/vessel.py)

@@ -326,23 +326,33 @@ def write_csv(path, columns, rows):
 
 
 def plot_speeds(rows):
-    fig, axis = plt.subplots(figsize=(7.5, 4.8))
+    fig, (axis, ratio) = plt.subplots(2, 1, figsize=(7.5, 7), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     grid = [STIFFNESSES[0] * (STIFFNESSES[-1] / STIFFNESSES[0]) ** (i / 60) for i in range(61)]
-    axis.plot(grid, [mk_thick(E) for E in grid], "k-", lw=1.2, label="Moens–Korteweg, thick wall (Lamé, σz = 0)")
-    axis.plot(grid, [mk_plane_strain(E) for E in grid], "k-.", lw=0.8, label="thick wall, plane strain")
-    axis.plot(grid, [mk_thin(E) for E in grid], "k--", lw=0.8, label="Moens–Korteweg, thin wall")
-    axis.plot(grid, [womersley(E, 1 / (PULSE * time_scale(E))) for E in grid], "C2:", lw=1.5,
-              label="Womersley (thin wall, f = 1/T)")
-    axis.errorbar([r["young_modulus"] for r in rows], [r["measured_speed"] for r in rows],
-                  yerr=[r["uncertainty"] for r in rows], fmt="o", color="C0", capsize=3,
-                  label="Systole: half-peak arrival, 6 stations")
+    curves = [(mk_thick, "k-", "Moens–Korteweg, thick wall (Lamé, σz = 0)"),
+              (mk_plane_strain, "k-.", "thick wall, plane strain"),
+              (mk_thin, "k--", "Moens–Korteweg, thin wall"),
+              (lambda E: womersley(E, 1 / (PULSE * time_scale(E))), "C2:", "Womersley (thin wall, f = 1/T)")]
+    for f, style, label in curves:
+        axis.plot(grid, [f(E) for E in grid], style, lw=1.1, label=label)
+        ratio.plot(grid, [f(E) / mk_thick(E) for E in grid], style, lw=1.1)
+    E = [r["young_modulus"] for r in rows]
+    axis.errorbar(E, [r["measured_speed"] for r in rows], yerr=[r["uncertainty"] for r in rows], fmt="o",
+                  color="C0", capsize=3, label="Systole: half-peak arrival, 6 stations")
+    ratio.errorbar(E, [r["measured_speed"] / r["moens_korteweg_speed"] for r in rows],
+                   yerr=[r["uncertainty"] / r["moens_korteweg_speed"] for r in rows], fmt="o", color="C0", capsize=3)
+    ratio.plot(E, [r["wall_speed"] / r["moens_korteweg_speed"] for r in rows], "s", color="C1", mfc="none",
+               label="the wall's own distensibility (Bramwell–Hill at the peaks)")
+    ratio.axhspan(1 - TOLERANCE, 1 + TOLERANCE, color="0.9", zorder=0, label="±5 %")
     axis.set_xscale("log")
     axis.set_yscale("log")
-    axis.set_xlabel("wall Young's modulus E [Pa]")
     axis.set_ylabel("wave speed [m/s]")
     axis.set_title("Pressure wave in a 3D elastic vessel (seed Fig. 5, right)")
     axis.legend(fontsize=8)
     axis.grid(True, which="both", lw=0.3)
+    ratio.set_xlabel("wall Young's modulus E [Pa]")
+    ratio.set_ylabel("speed / thick-wall Moens–Korteweg")
+    ratio.legend(fontsize=8, loc="lower left")
+    ratio.grid(True, which="both", lw=0.3)
     fig.tight_layout()
     path = os.path.join(OUT, "vessel-wave-speed.png")
     fig.savefig(path, dpi=120)

@@ -19,16 +19,16 @@ struct VesselResult {
   bool finiteOutputs = true;
 };
 
-VesselResult runVessel(const std::string& name, const std::string& acceleration) {
+VesselResult runVessel(const std::string& name, const std::string& acceleration,
+                       std::vector<std::pair<std::string, std::string>> overrides = {}) {
   const std::string out = freshDir("stability-vessel-" + name);
-  const std::string scene = vesselVariant(out,
-                                          {{"time.end", "0.002"},
-                                           {"coupling.acceleration", acceleration},
-                                           {"coupling.max-iterations", "100"}, // Aitken: up to ~60
-                                           {"participants.Fluid.settings.output.every", "0"},
-                                           {"participants.Solid.settings.output.fields-every", "0"},
-                                           {"output.quantities", "[]"}},
-                                          true);
+  overrides.insert(overrides.end(), {{"time.end", "0.002"},
+                                     {"coupling.acceleration", acceleration},
+                                     {"coupling.max-iterations", "100"}, // Aitken: up to ~60
+                                     {"participants.Fluid.settings.output.every", "0"},
+                                     {"participants.Solid.settings.output.fields-every", "0"},
+                                     {"output.quantities", "[]"}});
+  const std::string scene = vesselVariant(out, overrides, true);
   const auto run = runToEnd(bin("systole"), {"run", scene, "--quiet"}, {}, 280);
   VesselResult r;
   r.success = run.status.success();
@@ -62,6 +62,20 @@ TEST_CASE("vessel: quasi-Newton converges in every window", "[stability]") {
     CHECK(r.iterations.size() == 20);
     CHECK(std::all_of(r.converged.begin(), r.converged.end(), [](double c) { return c == 1; }));
   }
+}
+
+TEST_CASE("vessel: parallel-implicit with IQN-ILS on both data converges in every window", "[stability]") {
+  // The scene's parallel variant: both solvers at once, both data accelerated and converged.
+  const VesselResult r = runVessel(
+      "parallel", "{method: iqn-ils, data: [Displacement, Force], initial-relaxation: 0.1, reuse-windows: 30, columns: 300}",
+      {{"coupling.scheme", "parallel-implicit"},
+       {"coupling.convergence", "[{data: Displacement, relative: 1.0e-5}, {data: Force, relative: 1.0e-5}]"}});
+  INFO(r.log);
+  WARN("parallel-implicit: " << mean(r.iterations) << " iterations per window"); // 19.1 measured (serial: 8.9)
+  CHECK(r.success);
+  CHECK(r.finiteOutputs);
+  CHECK(r.iterations.size() == 20);
+  CHECK(std::all_of(r.converged.begin(), r.converged.end(), [](double c) { return c == 1; }));
 }
 
 TEST_CASE("vessel: Gauss-Seidel, constant relaxation and Aitken converge or report divergence",
