@@ -8,15 +8,22 @@
 # ±0.08 m: large deformation, and the fluid's mesh follows it (harmonic mesh motion).
 # Δt = 2 ms to t = 15 s; the oscillation builds up from t ≈ 4 s and is periodic well before 13 s.
 #
-#     scripts/run configs/turek-hron-fsi2.yaml        (about an hour on 2 cores)
+#     scripts/run configs/turek-hron-fsi2.yaml        (over an hour on 2 cores; see the known problem)
 #
 # What FSI2 needs beyond FSI1's set-up, both measured on the coarse fluid mesh (the run stopped
 # without them): a linear predictor (coupling.predictor), so a window's first fluid solve sees the
 # flag moving on instead of stopping dead (a pressure spike the heavy flag's Newton failed on at
 # t = 8.4 s), and incremental mesh motion (mesh-motion.incremental), each step's harmonic
 # extension solved on the previous step's mesh: from the reference mesh, the cells at the flag
-# tip's corners inverted at t = 9.17 s as the tip turned back from +81 mm; incremental, the
-# worst cell kept a third of its area.
+# tip's corners inverted at t = 9.17 s as the tip turned back from +81 mm.
+#
+# Known problem: the incremental motion depends on the path, and over the swings the cells near
+# the flag lose their shape (worst mean ratio 0.26 at t = 8 s, 0.0001 at 13 s on the default
+# mesh). On the default mesh the run stops at t = 14.0 s (a cell inverts in a coupling iterate);
+# measured from t = 12 to 14 s: uy amplitude +0.9 %, drag mean +1.3 %, lift amplitude -1.7 %,
+# ux frequency -3.2 %, uy frequency -5.1 %. On the coarse fluid mesh it runs to 15 s (27 min):
+# uy amplitude +4.5 %, frequencies +0.5 % (ux) and -4.9 % (uy), drag mean +2.5 %, lift
+# amplitude +9.6 %.
 #     scripts/validate turek-hron --cases fsi2
 #
 # Outputs in out/turek-hron-fsi2/: as FSI1's; quantities.csv holds the mean, amplitude and

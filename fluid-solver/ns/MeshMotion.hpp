@@ -15,7 +15,10 @@
 //                       mesh's cell volumes (one factorization per step, reused by the coupling
 //                       iterations of a window): a linear extension of the total displacement
 //                       shears the cells around a boundary that rotates far (the Turek–Hron
-//                       FSI2 flag's tip turns about 20°), the increments stay small.
+//                       FSI2 flag's tip turns about 20°), the increments stay small. But the
+//                       result depends on the path: over many swings the cells' shapes drift
+//                       (FSI2 on its default mesh: worst mean ratio 0.26 at t = 8 s, 0.0001 at
+//                       13 s), which a shape-preserving motion or remeshing must cure.
 //
 // Every vertex on a boundary group is prescribed (zero unless given); the rest move.
 #include "fluid-solver/ns/FluidMesh.hpp"
