@@ -135,14 +135,15 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
 
   const yaml::Settings motion = settings.child("mesh-motion");
   if (motion.present()) {
-    result.motion.method =
-        motion.child("method").choice({"harmonic", "laplacian-smoothing"}, "harmonic") == "harmonic"
-            ? MeshMotionMethod::Harmonic
-            : MeshMotionMethod::LaplacianSmoothing;
+    const std::string method =
+        motion.child("method").choice({"harmonic", "biharmonic", "laplacian-smoothing"}, "harmonic");
+    result.motion.method = method == "harmonic"     ? MeshMotionMethod::Harmonic
+                           : method == "biharmonic" ? MeshMotionMethod::Biharmonic
+                                                    : MeshMotionMethod::LaplacianSmoothing;
     result.motion.stiffening = motion.number("stiffening", 1.0, Range::nonNegative());
     result.motion.incremental = motion.boolean("incremental", false);
-    if (result.motion.incremental && result.motion.method != MeshMotionMethod::Harmonic)
-      motion.child("incremental").error("applies to method: harmonic only");
+    if (result.motion.incremental && result.motion.method == MeshMotionMethod::LaplacianSmoothing)
+      motion.child("incremental").error("applies to method: harmonic or biharmonic");
     result.motion.tolerance = motion.number("tolerance", 1e-4, Range::positive());
     result.motion.maxSweeps = static_cast<int>(motion.integer("max-sweeps", 100000, Range::atLeast(1)));
     motion.finish();

@@ -25,7 +25,7 @@
 //       outlet: {type: windkessel, resistance: 1e7, distal-resistance: 1e8, compliance: 1e-9}
 //       wall:   {type: wall}
 //     initial: {velocity: [0, 0, 0], pressure: 0}            # uniform flow at t = 0 [m/s, Pa]
-//     mesh-motion: {method: harmonic, stiffening: 1.0}       # or laplacian-smoothing, tolerance
+//     mesh-motion: {method: harmonic, stiffening: 1.0}       # or biharmonic; laplacian-smoothing, tolerance
 //                                                            # incremental: true (harmonic on the
 //                                                            # previous step's mesh; large motion)
 //     interface: {group: wall, write: pressure}              # coupled runs: pressure | traction

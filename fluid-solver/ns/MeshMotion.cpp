@@ -4,6 +4,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,9 @@ struct MeshMotion::Factorization {
   std::vector<int> freeVertices;
   Eigen::SparseMatrix<double> coupling; // K_FB: free rows × all vertices (prescribed columns)
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>> cholesky;
+  // biharmonic: the whole stiffened Laplacian K (all vertices) and the LU of the mixed system.
+  Eigen::SparseMatrix<double> laplacian;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> mixed;
 };
 
 MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings)
@@ -39,7 +43,7 @@ MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings
       neighbours_[v].emplace_back(other, 1.0 / distance);
     }
 
-  if (settings_.method != MeshMotionMethod::Harmonic) return;
+  if (settings_.method == MeshMotionMethod::LaplacianSmoothing) return;
   factorize(Eigen::Matrix3Xd::Zero(3, mesh.vertexCount()));
 }
 
@@ -72,12 +76,15 @@ void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
     G.row(0) = -G.bottomRows(d).colwise().sum();
     gradients[c] = G;
   }
-  std::vector<Eigen::Triplet<double>> inner, outer;
+  std::vector<Eigen::Triplet<double>> inner, outer, all;
+  std::vector<double> lumped(mesh.vertexCount(), 0.0);
   for (int c = 0; c < mesh.cellCount(); ++c) {
     const auto& cell = mesh.cells[c];
     const double k = std::pow(largest / volumes[c], settings_.stiffening) * volumes[c];
     const Eigen::MatrixXd local = k * gradients[c] * gradients[c].transpose();
     for (int a = 0; a <= d; ++a) {
+      lumped[cell[a]] += volumes[c] / (d + 1);
+      for (int b = 0; b <= d; ++b) all.emplace_back(cell[a], cell[b], local(a, b));
       const int row = f.freeIndex[cell[a]];
       if (row < 0) continue;
       for (int b = 0; b <= d; ++b) {
@@ -88,15 +95,37 @@ void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
     }
   }
   const int n = static_cast<int>(f.freeVertices.size());
+  const std::string failed = mesh.source + ": mesh-motion matrix could not be factorized; is the mesh "
+                                           "connected and are all boundary facets in physical groups?";
+  if (settings_.method == MeshMotionMethod::Biharmonic) {
+    // Ciarlet–Raviart: w = −∇·(k∇u) with lumped mass, ∇·(k∇w) = 0 at the free vertices; u given
+    // on the boundary, and the w-equations of boundary vertices make ∂u/∂n = 0 there. As one
+    // symmetric system in (w over all vertices, u over the free ones).
+    const int all_ = mesh.vertexCount();
+    f.laplacian.resize(all_, all_);
+    f.laplacian.setFromTriplets(all.begin(), all.end());
+    std::vector<Eigen::Triplet<double>> mixed;
+    for (int v = 0; v < all_; ++v) mixed.emplace_back(v, v, lumped[v]);
+    for (int column = 0; column < all_; ++column)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(f.laplacian, column); it; ++it) {
+        const int free = f.freeIndex[column];
+        if (free < 0) continue;
+        mixed.emplace_back(static_cast<int>(it.row()), all_ + free, -it.value()); // −K_{:,F} u_F
+        mixed.emplace_back(all_ + free, static_cast<int>(it.row()), -it.value()); // −K_{F,:} w
+      }
+    Eigen::SparseMatrix<double> system(all_ + n, all_ + n);
+    system.setFromTriplets(mixed.begin(), mixed.end());
+    f.mixed.compute(system);
+    if (f.mixed.info() != Eigen::Success) throw DataError(failed);
+    return;
+  }
   Eigen::SparseMatrix<double> K(n, n);
   K.setFromTriplets(inner.begin(), inner.end());
   f.coupling.resize(n, mesh.vertexCount());
   f.coupling.setFromTriplets(outer.begin(), outer.end());
   if (n > 0) {
     f.cholesky.compute(K);
-    if (f.cholesky.info() != Eigen::Success)
-      throw DataError(mesh.source + ": mesh-motion matrix could not be factorized; is the mesh "
-                      "connected and are all boundary facets in physical groups?");
+    if (f.cholesky.info() != Eigen::Success) throw DataError(failed);
   }
 }
 
@@ -105,7 +134,7 @@ MeshMotion::~MeshMotion() = default;
 Eigen::Matrix3Xd MeshMotion::solve(const Eigen::Matrix3Xd& boundary,
                                    const Eigen::Matrix3Xd& previous,
                                    MeshMotionReport* report) const {
-  if (settings_.method == MeshMotionMethod::Harmonic) {
+  if (settings_.method != MeshMotionMethod::LaplacianSmoothing) {
     if (report) *report = MeshMotionReport{};
     return harmonic(boundary, previous);
   }
@@ -127,8 +156,14 @@ Eigen::Matrix3Xd MeshMotion::harmonic(const Eigen::Matrix3Xd& boundary,
       if (prescribed_[v]) result(component, v) = boundary(component, v);
     }
     if (f.freeVertices.empty()) continue;
-    const Eigen::VectorXd rhs = -(f.coupling * prescribedValues);
-    const Eigen::VectorXd interior = f.cholesky.solve(rhs);
+    Eigen::VectorXd interior;
+    if (settings_.method == MeshMotionMethod::Biharmonic) {
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(mesh_.vertexCount() + f.freeVertices.size());
+      rhs.head(mesh_.vertexCount()) = f.laplacian * prescribedValues; // K_{:,B} g to the right
+      interior = f.mixed.solve(rhs).tail(f.freeVertices.size());
+    } else {
+      interior = f.cholesky.solve(-(f.coupling * prescribedValues));
+    }
     for (std::size_t i = 0; i < f.freeVertices.size(); ++i)
       result(component, f.freeVertices[i]) += interior[static_cast<int>(i)];
   }

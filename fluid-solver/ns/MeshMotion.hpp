@@ -19,6 +19,11 @@
 //                       result depends on the path: over many swings the cells' shapes drift
 //                       (FSI2 on its default mesh: worst mean ratio 0.26 at t = 8 s, 0.0001 at
 //                       13 s), which a shape-preserving motion or remeshing must cure.
+//  biharmonic           ∇·(k∇(∇·(k∇d))) = 0 with d given and ∂d/∂n = 0 on the boundary (mixed P1,
+//                       Ciarlet–Raviart, one sparse LU reused for every step): the cells next to
+//                       a boundary move with it almost rigidly, so a boundary that turns far
+//                       keeps its corner cells, and the result depends on the boundary's
+//                       position only (no drift over many swings). About twice the unknowns.
 //
 // Every vertex on a boundary group is prescribed (zero unless given); the rest move.
 #include "fluid-solver/ns/FluidMesh.hpp"
@@ -28,7 +33,7 @@
 
 namespace systole::fluid::ns {
 
-enum class MeshMotionMethod { LaplacianSmoothing, Harmonic };
+enum class MeshMotionMethod { LaplacianSmoothing, Harmonic, Biharmonic };
 
 struct MeshMotionSettings {
   MeshMotionMethod method = MeshMotionMethod::Harmonic;

@@ -29,6 +29,9 @@
 //      run on that mesh inverted one at t = 9.17 s, swinging ±81 mm); the incremental extension
 //      (each step on the previous step's mesh) keeps them sound. Worst J over the swing:
 //        A = 0.08: 0.206 reference, 0.388 incremental;  A = 0.12: inverted, 0.197.
+//      But the incremental mesh depends on the path: after five swings it has not come back
+//      (6.2 mm off, its worst mean ratio down from 0.48 to 0.36). The biharmonic extension
+//      (χ = 0) depends on the flag's position only, and keeps the corners better still at 0.08 m.
 #include "SceneSettings.hpp"
 #include "TestMeshes.hpp"
 
@@ -45,7 +48,8 @@ using namespace systole::fluid::ns;
 
 namespace {
 
-FluidSceneSettings fsi2(double stiffening) {
+// The scene keys as a user writes them; `motion`: the mesh-motion map.
+FluidSceneSettings fsi2Motion(const std::string& motion) {
   return test::readSettings(
       "  density: 1000\n  viscosity: 1\n  time-step: 0.02\n"
       "  boundaries:\n"
@@ -53,8 +57,12 @@ FluidSceneSettings fsi2(double stiffening) {
       "time: {type: ramp, duration: 2}}\n"
       "    walls: {type: wall}\n    cylinder: {type: wall}\n    bar: {type: wall}\n"
       "    outlet: {type: traction-free}\n"
-      "  mesh-motion: {method: harmonic, stiffening: " + std::to_string(stiffening) + "}\n"
+      "  mesh-motion: " + motion + "\n"
       "  interface: {group: bar, write: force}\n");
+}
+
+FluidSceneSettings fsi2(double stiffening) {
+  return fsi2Motion("{method: harmonic, stiffening: " + std::to_string(stiffening) + "}");
 }
 
 double bend(const Eigen::Vector3d& x, double amplitude) {
@@ -88,11 +96,10 @@ void swingFlag(FluidRunner& runner, double dt, int steps) {
   CHECK(runner.quality().minJacobian < 0.5); // it did reach the trough
 }
 
-FluidSceneSettings fsi2Incremental() {
-  FluidSceneSettings settings = fsi2(1.0);
-  settings.motion.incremental = true;
-  return settings;
-}
+FluidSceneSettings fsi2Incremental() { return fsi2Motion("{method: harmonic, incremental: true}"); }
+
+// χ = 0: with χ = 1 the swing to 0.12 m inverted a cell, with χ = 0.5 it left J = 0.05.
+FluidSceneSettings fsi2Biharmonic() { return fsi2Motion("{method: biharmonic, stiffening: 0}"); }
 
 // The flag bent with its sections turned: a point η above the centre line (y = 0.2) at
 // s = x − 0.25 along it moves to the bent line's point plus η rotated by the slope θ.
@@ -106,6 +113,27 @@ Eigen::Vector3d turningBend(const Eigen::Vector3d& x, double amplitude) {
 
 // The worst min volume ratio J over a swing 0 → 0.08 → −0.08 → 0 in `steps` steps, each step
 // starting from the last (as the fluid's steps do).
+struct Swing {
+  double worstJacobian = 1.0, worstMeanRatio = 1.0;
+  Eigen::Matrix3Xd last; ///< the displacement back at A = 0
+};
+
+Swing swing(const FluidMesh& mesh, const MeshMotion& motion, int steps, double amplitude, int swings = 1) {
+  Swing result;
+  Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+  for (int k = 1; k <= steps * swings; ++k) {
+    const double a = amplitude * std::sin(2 * M_PI * k / steps);
+    Eigen::Matrix3Xd boundary = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+    for (int v : mesh.boundaryVertices("bar")) boundary.col(v) = turningBend(mesh.points.col(v), a);
+    previous = motion.solve(boundary, previous);
+    const MeshQuality q = measureQuality(mesh, mesh.points + previous);
+    result.worstJacobian = std::min(result.worstJacobian, q.minJacobian);
+    result.worstMeanRatio = std::min(result.worstMeanRatio, q.minMeanRatio);
+  }
+  result.last = previous;
+  return result;
+}
+
 double worstOverSwing(const FluidMesh& mesh, const MeshMotion& motion, int steps, double amplitude) {
   Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
   double worst = 1.0;
@@ -136,6 +164,35 @@ TEST_CASE("Flag motion: the incremental extension keeps the turning tip's cells 
   CHECK(worst[0.08].first < 0.25);
   CHECK(worst[0.12].first < 0.0);
   CHECK(worst[0.12].second > 0.15);
+}
+
+TEST_CASE("Flag motion: biharmonic keeps the turning tip's cells and does not drift over swings") {
+  FluidMesh mesh = readGmshFile(std::string(SYSTOLE_SOURCE_DIR) + "/meshes/fluid/turek-hron-fluid-coarse.geo");
+  mesh.boundaries["bar"] = mesh.boundary("flag");
+  const MeshMotion incremental(mesh, fsi2Incremental().motion), biharmonic(mesh, fsi2Biharmonic().motion);
+  std::map<double, Swing> b, i;
+  for (const double amplitude : {0.08, 0.12}) {
+    b[amplitude] = swing(mesh, biharmonic, 40, amplitude);
+    i[amplitude] = swing(mesh, incremental, 40, amplitude);
+    std::printf("turning flag to %.2f m: biharmonic worst J %.3f, mean ratio %.3f; incremental harmonic %.3f, %.3f\n",
+                amplitude, b[amplitude].worstJacobian, b[amplitude].worstMeanRatio, i[amplitude].worstJacobian,
+                i[amplitude].worstMeanRatio);
+  }
+  // Measured: biharmonic 0.420 / 0.571 at 0.08 m, 0.133 / 0.213 at 0.12 m (incremental 0.388 /
+  // 0.483 and 0.197 / 0.254).
+  CHECK(b[0.08].worstJacobian > 0.38);
+  CHECK(b[0.08].worstMeanRatio > 0.5);
+  CHECK(b[0.12].worstJacobian > 0.1);
+  // Back at rest after five swings: the biharmonic mesh is the reference one, the incremental one
+  // has drifted (measured 1e-16 and 6.2 mm; its worst mean ratio fell from 0.483 to 0.358).
+  const Swing b5 = swing(mesh, biharmonic, 40, 0.08, 5), i5 = swing(mesh, incremental, 40, 0.08, 5);
+  std::printf("five swings to 0.08 m: biharmonic worst mean ratio %.3f, back at rest max |d| %.2e; incremental "
+              "%.3f, %.2e\n", b5.worstMeanRatio, b5.last.cwiseAbs().maxCoeff(), i5.worstMeanRatio,
+              i5.last.cwiseAbs().maxCoeff());
+  CHECK(b5.last.cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(b5.worstMeanRatio == Approx(b[0.08].worstMeanRatio).epsilon(1e-9));
+  CHECK(i5.last.cwiseAbs().maxCoeff() > 1e-3);
+  CHECK(i5.worstMeanRatio < i[0.08].worstMeanRatio - 0.05);
 }
 
 TEST_CASE("Flag motion: harmonic extension quality at FSI2's amplitude, by stiffening") {
