@@ -5,25 +5,26 @@
 # comments and docs/fsi-scene.md first); what differs: mean inflow Ū = 1 m/s (peak 1.5), ramped
 # U(t) = U (1 - cos(πt/2))/2 for t < 2 s; flag ρs = 10^4 kg/m³ (ten times the fluid's),
 # μs = 0.5e6 Pa, νs = 0.4 (E = 1.4e6), Saint Venant–Kirchhoff. The flag's tip swings about
-# ±0.08 m: large deformation, and the fluid's mesh follows it (harmonic mesh motion).
+# ±0.08 m: large deformation, and the fluid's mesh follows it (biharmonic mesh motion).
 # Δt = 2 ms to t = 15 s; the oscillation builds up from t ≈ 4 s and is periodic well before 13 s.
 #
 #     scripts/run configs/turek-hron-fsi2.yaml        (over an hour on 2 cores; see the known problem)
 #
-# What FSI2 needs beyond FSI1's set-up, both measured on the coarse fluid mesh (the run stopped
-# without them): a linear predictor (coupling.predictor), so a window's first fluid solve sees the
-# flag moving on instead of stopping dead (a pressure spike the heavy flag's Newton failed on at
-# t = 8.4 s), and incremental mesh motion (mesh-motion.incremental), each step's harmonic
-# extension solved on the previous step's mesh: from the reference mesh, the cells at the flag
-# tip's corners inverted at t = 9.17 s as the tip turned back from +81 mm.
-#
-# Known problem: the incremental motion depends on the path, and over the swings the cells near
-# the flag lose their shape (worst mean ratio 0.26 at t = 8 s, 0.0001 at 13 s on the default
-# mesh). On the default mesh the run stops at t = 14.0 s (a cell inverts in a coupling iterate);
-# measured from t = 12 to 14 s: uy amplitude +0.9 %, drag mean +1.3 %, lift amplitude -1.7 %,
-# ux frequency -3.2 %, uy frequency -5.1 %. On the coarse fluid mesh it runs to 15 s (27 min):
-# uy amplitude +4.5 %, frequencies +0.5 % (ux) and -4.9 % (uy), drag mean +2.5 %, lift
-# amplitude +9.6 %.
+# What FSI2 needs beyond FSI1's set-up, each measured on the coarse fluid mesh (the run stopped
+# without it):
+#   - a linear predictor (coupling.predictor), so a window's first fluid solve sees the flag
+#     moving on instead of stopping dead (a pressure spike the heavy flag's Newton failed on at
+#     t = 8.4 s);
+#   - biharmonic mesh motion without stiffening: the cells next to the flag move with it almost
+#     rigidly and the mesh depends on the flag's position only. The harmonic extension from the
+#     reference mesh inverted the cells at the tip's corners at t = 9.17 s; solved incrementally
+#     (mesh-motion.incremental) it drifted, the worst mean ratio falling to 0.001 by t = 14 s.
+#     Biharmonic: worst J 0.37, worst mean ratio 0.52 over the whole run.
+# Measured on the coarse fluid mesh to 15 s (21 min, 5.3 iterations per window): uy amplitude
+# +4.6 %, frequencies +1.5 % (ux) and -3.7 % (uy), drag mean +4.4 %, lift amplitude +7.2 %.
+# On the default mesh not yet run to the end with these settings (with the incremental motion it
+# stopped at t = 14.0 s; from 12 to 14 s: uy amplitude +0.9 %, drag mean +1.3 %, lift amplitude
+# -1.7 %, uy frequency -5.1 %).
 #     scripts/validate turek-hron --cases fsi2
 #
 # Outputs in out/turek-hron-fsi2/: as FSI1's; quantities.csv holds the mean, amplitude and
@@ -56,7 +57,7 @@ participants:
         walls: {type: wall}
         cylinder: {type: wall}
         flag: {type: wall}
-      mesh-motion: {method: harmonic, incremental: true}
+      mesh-motion: {method: biharmonic, stiffening: 0}
       interface: {group: flag, write: force}
       output:
         dir: out/turek-hron-fsi2/fluid

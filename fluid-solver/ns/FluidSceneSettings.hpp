@@ -26,8 +26,9 @@
 //       wall:   {type: wall}
 //     initial: {velocity: [0, 0, 0], pressure: 0}            # uniform flow at t = 0 [m/s, Pa]
 //     mesh-motion: {method: harmonic, stiffening: 1.0}       # or biharmonic; laplacian-smoothing, tolerance
-//                                                            # incremental: true (harmonic on the
-//                                                            # previous step's mesh; large motion)
+//                                                            # incremental: true (on the previous
+//                                                            # step's mesh); large motion: biharmonic
+//                                                            # with stiffening 0 (MeshMotion.hpp)
 //     interface: {group: wall, write: pressure}              # coupled runs: pressure | traction
 //                                                            # | force (below)
 //     wall-motion: {group: wall, direction: radial, amplitude: 1e-4, period: 1.0}  # standalone

@@ -18,7 +18,7 @@
 //                       FSI2 flag's tip turns about 20°), the increments stay small. But the
 //                       result depends on the path: over many swings the cells' shapes drift
 //                       (FSI2 on its default mesh: worst mean ratio 0.26 at t = 8 s, 0.0001 at
-//                       13 s), which a shape-preserving motion or remeshing must cure.
+//                       13 s); biharmonic has no such drift.
 //  biharmonic           ∇·(k∇(∇·(k∇d))) = 0 with d given and ∂d/∂n = 0 on the boundary (mixed P1,
 //                       Ciarlet–Raviart, one sparse LU reused for every step): the cells next to
 //                       a boundary move with it almost rigidly, so a boundary that turns far
