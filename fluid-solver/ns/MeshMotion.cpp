@@ -76,15 +76,19 @@ void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
     G.row(0) = -G.bottomRows(d).colwise().sum();
     gradients[c] = G;
   }
-  std::vector<Eigen::Triplet<double>> inner, outer, all;
-  std::vector<double> lumped(mesh.vertexCount(), 0.0);
+  const bool biharmonic = settings_.method == MeshMotionMethod::Biharmonic;
+  std::vector<Eigen::Triplet<double>> inner, outer, all; // all, lumped: biharmonic only
+  std::vector<double> lumped(biharmonic ? mesh.vertexCount() : 0, 0.0);
   for (int c = 0; c < mesh.cellCount(); ++c) {
     const auto& cell = mesh.cells[c];
     const double k = std::pow(largest / volumes[c], settings_.stiffening) * volumes[c];
     const Eigen::MatrixXd local = k * gradients[c] * gradients[c].transpose();
     for (int a = 0; a <= d; ++a) {
-      lumped[cell[a]] += volumes[c] / (d + 1);
-      for (int b = 0; b <= d; ++b) all.emplace_back(cell[a], cell[b], local(a, b));
+      if (biharmonic) {
+        lumped[cell[a]] += volumes[c] / (d + 1);
+        for (int b = 0; b <= d; ++b) all.emplace_back(cell[a], cell[b], local(a, b));
+        continue; // the mixed system below uses K whole, not split
+      }
       const int row = f.freeIndex[cell[a]];
       if (row < 0) continue;
       for (int b = 0; b <= d; ++b) {
@@ -97,7 +101,7 @@ void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
   const int n = static_cast<int>(f.freeVertices.size());
   const std::string failed = mesh.source + ": mesh-motion matrix could not be factorized; is the mesh "
                                            "connected and are all boundary facets in physical groups?";
-  if (settings_.method == MeshMotionMethod::Biharmonic) {
+  if (biharmonic) {
     // Ciarlet–Raviart: w = −∇·(k∇u) with lumped mass, ∇·(k∇w) = 0 at the free vertices; u given
     // on the boundary, and the w-equations of boundary vertices make ∂u/∂n = 0 there. As one
     // symmetric system in (w over all vertices, u over the free ones).

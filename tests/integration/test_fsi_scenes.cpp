@@ -96,11 +96,9 @@ std::string summaryOf(const Finished& run) { return run.out.substr(run.out.find(
 void runFirstWindows(const std::string& config, const std::string& end, std::size_t windows) {
   const std::string out = freshDir("fsi-" + std::filesystem::path(config).stem().string());
   const std::string scene = sceneVariant(config, out,
-                                         {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
-                                          {"time.end", end},
-                                          {"participants.Fluid.settings.output.every", "0"},
-                                          {"participants.Solid.settings.output.fields-every", "0"},
-                                          {"output.quantities", "[]"}});
+                                         withoutFieldOutput({{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
+                                                             {"time.end", end},
+                                                             {"output.quantities", "[]"}}));
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
@@ -117,13 +115,11 @@ TEST_CASE("fsi: turek-hron-fsi1, coarse and short: steady uy, drag, lift within 
   // t = 8 s: the ramp ends at 2 s and the flag has settled to ~1 % of its steady deflection.
   const std::string scene = sceneVariant(
       "configs/turek-hron-fsi1.yaml", out,
-      {{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
-       {"time.end", "8.0"},
-       {"participants.Fluid.settings.output.every", "0"},
-       {"participants.Solid.settings.output.fields-every", "0"},
-       {"output.quantities.1.tolerance", "0.15"},
-       {"output.quantities.2.tolerance", "0.15"},
-       {"output.quantities.3.tolerance", "0.15"}});
+      withoutFieldOutput({{"participants.Fluid.settings.mesh", source(kCoarseFlagMesh)},
+                          {"time.end", "8.0"},
+                          {"output.quantities.1.tolerance", "0.15"},
+                          {"output.quantities.2.tolerance", "0.15"},
+                          {"output.quantities.3.tolerance", "0.15"}}));
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
@@ -155,11 +151,9 @@ TEST_CASE("fsi: perpendicular-flap, first swing: converges in about 2 iterations
   // at 0.75 s in the preCICE + OpenFOAM + deal.II reference).
   const std::string out = freshDir("fsi-perpendicular-flap");
   const std::string scene = sceneVariant("configs/perpendicular-flap.yaml", out,
-                                         {{"time.end", "1.0"},
-                                          {"participants.Fluid.settings.output.every", "0"},
-                                          {"participants.Solid.settings.output.fields-every", "0"},
-                                          {"output.quantities.0.tolerance", "0.15"},
-                                          {"output.quantities.1.tolerance", "0.15"}});
+                                         withoutFieldOutput({{"time.end", "1.0"},
+                                                             {"output.quantities.0.tolerance", "0.15"},
+                                                             {"output.quantities.1.tolerance", "0.15"}}));
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
@@ -223,8 +217,7 @@ TEST_CASE("fsi: perpendicular-flap as shipped: peak, its time and the period aga
 // amplitude within 10 %) and the forces balance.
 static void runPeriodicAsShipped(const std::string& config, std::size_t windows, double iterations) {
   const std::string out = freshDir("fsi-long-" + std::filesystem::path(config).stem().string());
-  const std::string scene = sceneVariant(config, out, {{"participants.Fluid.settings.output.every", "0"},
-                                                       {"participants.Solid.settings.output.fields-every", "0"}});
+  const std::string scene = sceneVariant(config, out, withoutFieldOutput({}));
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 7000);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

@@ -16,10 +16,7 @@ TEST_CASE("fsi: vessel-pressure-wave as shipped: converges in <= 7.5 iterations 
           "within 15 % of Moens-Korteweg",
           "[integration][fsi]") {
   const std::string out = freshDir("fsi-vessel-pressure-wave");
-  const std::string scene = vesselVariant(out,
-                                          {{"participants.Fluid.settings.output.every", "0"},
-                                           {"participants.Solid.settings.output.fields-every", "0"}},
-                                          false);
+  const std::string scene = vesselVariant(out, withoutFieldOutput({}), false);
   const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 400);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());

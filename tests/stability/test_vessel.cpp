@@ -25,10 +25,8 @@ VesselResult runVessel(const std::string& name, const std::string& acceleration,
   overrides.insert(overrides.end(), {{"time.end", "0.002"},
                                      {"coupling.acceleration", acceleration},
                                      {"coupling.max-iterations", "100"}, // Aitken: up to ~60
-                                     {"participants.Fluid.settings.output.every", "0"},
-                                     {"participants.Solid.settings.output.fields-every", "0"},
                                      {"output.quantities", "[]"}});
-  const std::string scene = vesselVariant(out, overrides, true);
+  const std::string scene = vesselVariant(out, withoutFieldOutput(overrides), true);
   const auto run = runToEnd(bin("systole"), {"run", scene, "--quiet"}, {}, 280);
   VesselResult r;
   r.success = run.status.success();

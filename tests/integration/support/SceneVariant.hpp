@@ -77,4 +77,13 @@ inline std::string sceneVariant(const std::string& config, const std::string& di
   return path;
 }
 
+/// `overrides` plus the two keys that turn off the bundled solvers' field output (XDMF): a test
+/// reads the CSV series, and the fields cost minutes.
+inline std::vector<std::pair<std::string, std::string>>
+withoutFieldOutput(std::vector<std::pair<std::string, std::string>> overrides) {
+  overrides.push_back({"participants.Fluid.settings.output.every", "0"});
+  overrides.push_back({"participants.Solid.settings.output.fields-every", "0"});
+  return overrides;
+}
+
 } // namespace systole::test

@@ -16,10 +16,14 @@
 
 namespace systole::test {
 
-/// The scene's stations: watch point name and z [m] (configs/vessel-pressure-wave.yaml).
+/// The scene's stations, read from its output.watch: watch point name and z [m].
 inline const std::vector<std::pair<std::string, double>>& vesselStations() {
-  static const std::vector<std::pair<std::string, double>> stations{
-      {"z10", 0.01}, {"z17", 0.0175}, {"z25", 0.025}, {"z32", 0.0325}, {"z40", 0.04}};
+  static const std::vector<std::pair<std::string, double>> stations = [] {
+    std::vector<std::pair<std::string, double>> result;
+    for (const auto& w : YAML::LoadFile(source("configs/vessel-pressure-wave.yaml"))["output"]["watch"])
+      result.push_back({w["name"].as<std::string>(), w["point"][2].as<double>()});
+    return result;
+  }();
   return stations;
 }
 
