@@ -51,6 +51,14 @@ Analytical speeds (a = 5 mm inner radius, h = 1 mm wall, b = a + h; ρ the blood
                   c = c0 sqrt(1 - F10(α)), F10 = 2 J1(i^{3/2} α) / (i^{3/2} α J0(i^{3/2} α)),
                   α = a sqrt(ω ρ / μ), at the pulse's dominant frequency f = 1 / T, with the
                   thin-wall c0 (his thin, long-wave tube).
+  linear_theory   what this method would measure in the exact linear solution for this pulse:
+                  the long-wave thick-wall speed corrected, frequency by frequency, for the wall's
+                  radial inertia, the fluid's radial inertia (Lamb) and viscosity (Womersley); see
+                  linear_theory_speed(). Between 2.1 % (E = 1e7) and 2.8 % (1e5) below
+                  moens_korteweg: the part of the gap that is physics, not discretization. The
+                  rest, relative_error_linear_theory, is the solvers'. At E = 1e5 the wall's radial
+                  strain reaches 7 % and the wave speeds up with the inflated radius, which no
+                  linear theory has.
 Exit 0 when every stiffness is within 5 % of the thick-wall Moens–Korteweg speed.
 """
 import argparse
@@ -67,7 +75,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
-from scipy.special import jv  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.special import ive, jv  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SYSTOLE = os.path.join(ROOT, "build", "bin", "systole")
@@ -87,6 +96,7 @@ _fluid = BASE["participants"]["Fluid"]["settings"]
 _solid = BASE["participants"]["Solid"]["settings"]
 RHO, MU = _fluid["density"], _fluid["viscosity"]
 NU = _solid["material"]["poisson"]
+RHO_WALL = _solid["material"]["density"]
 AMPLITUDE = _fluid["boundaries"]["inlet"]["pressure"]["values"][0]  # [Pa] 1333.2
 INNER, WALL = 0.005, 0.001  # [m] as meshes/fluid/vessel-lumen.geo and meshes/solid/vessel-wall.geo
 
@@ -111,6 +121,44 @@ def womersley(E, frequency):
     f10 = 2 * jv(1, z) / (z * jv(0, z))
     c = mk_thin(E) * cmath.sqrt(1 - f10)
     return 1 / (1 / c).real
+
+
+def linear_theory_speed(E):
+    """The speed this method would measure in an exact linear solution: the sweep's pulse at the inlet,
+    each frequency carried with the axisymmetric tube's dispersion relation
+        c(ω)² = (K - m ω²) a / (2 ρ) · (1 - F10(α)) · 2 I1(ka) / (ka I0(ka)),
+    K = p / u of Lamé's thick cylinder (the thick-wall form above), m = ρs (b² - a²) / (2a) the wall's
+    radial inertia per unit inner area, Womersley's viscous factor, Lamb's (1898) radial inertia of the
+    fluid; then the half-peak arrivals at the stations and their least-squares slope, as measured.
+    Frequencies above 12 / T or 0.9 of the wall's radial resonance sqrt(K / m) are left out (the
+    pulse's spectrum there is below 0.4 % of its peak, 1e-5 of its energy; a cut at 0.7 or 0.97 of
+    the resonance moves the speed by under 0.05 %)."""
+    a, b = INNER, INNER + WALL
+    K = E * (b * b - a * a) / (a * ((1 - NU) * a * a + (1 + NU) * b * b))
+    m = RHO_WALL * (b * b - a * a) / (2 * a)
+    pulse, dt, n = PULSE * time_scale(E), PULSE * time_scale(E) / 1000, 2**16
+    t = np.arange(n) * dt
+    spectrum = np.fft.rfft(np.where(t < pulse, AMPLITUDE * (1 - np.cos(2 * np.pi * t / pulse)) / 2, 0.0))
+    omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
+    z = np.array(STATIONS)
+    displacement = np.zeros((len(z), len(omega)), complex)
+    for j, w in enumerate(omega):
+        if w > 2 * np.pi * 12 / pulse or w > 0.9 * math.sqrt(K / m):
+            continue
+        if w == 0:
+            displacement[:, j] = spectrum[j] / K
+            continue
+        x = cmath.exp(0.75j * math.pi) * INNER * math.sqrt(w * RHO / MU)
+        viscous = 1 - 2 * jv(1, x) / (x * jv(0, x))
+        stiffness = K - m * w * w
+        k = w / math.sqrt(stiffness * a / (2 * RHO))
+        for _ in range(40):  # fixed point in k: Lamb's factor depends on ka
+            ka = (k * a).real
+            k = w / cmath.sqrt(stiffness * a / (2 * RHO) * viscous * 2 * ive(1, ka) / (ka * ive(0, ka)))
+        displacement[:, j] = spectrum[j] / stiffness * np.exp(-1j * k * z)  # e^{i(ωt - kz)}, Im k < 0
+    u = np.fft.irfft(displacement, n, axis=1)
+    arrivals = [half_peak_arrival(list(t), list(row)) for row in u]
+    return float(np.polyfit(arrivals, z, 1)[0])
 
 
 def time_scale(E):
@@ -251,10 +299,11 @@ def sweep(reuse):
         run(name, path, directory, reuse)
         speed, error, wall_speed, _ = measure(directory, stations)
         iterations, wall, split = run_stats(directory)
-        mk, wo = mk_thick(E), womersley(E, 1 / (PULSE * time_scale(E)))
+        mk, wo, theory = mk_thick(E), womersley(E, 1 / (PULSE * time_scale(E))), linear_theory_speed(E)
         row = {"young_modulus": E, "measured_speed": speed, "uncertainty": error, "wall_speed": wall_speed,
                "moens_korteweg_speed": mk, "plane_strain_speed": mk_plane_strain(E), "thin_wall_speed": mk_thin(E),
-               "womersley_speed": wo,
+               "womersley_speed": wo, "linear_theory_speed": theory,
+               "relative_error_linear_theory": (speed - theory) / theory if speed else None,
                "relative_error_mk": (speed - mk) / mk if speed else None,
                "relative_error_womersley": (speed - wo) / wo if speed else None,
                "mean_iterations": iterations, "wall_s": wall, "directory": directory}
@@ -264,24 +313,26 @@ def sweep(reuse):
             print(f"vessel {name}: fewer than 3 stations saw the peak pass", file=sys.stderr)
             continue
         print(f"vessel {name}: c = {speed:.3f} ± {error:.3f} m/s (Moens–Korteweg thick wall {mk:.3f}, "
-              f"Womersley {wo:.3f}, the wall's own {wall_speed:.3f}); {iterations:.2f} iterations per window, "
+              f"Womersley {wo:.3f}, linear theory {theory:.3f}, the wall's own {wall_speed:.3f}); {iterations:.2f} iterations per window, "
               f"{wall:.0f} s", flush=True)
     split_columns = [k for k in rows[0] if k.startswith("per_window_")]
     write_csv(os.path.join(OUT, "vessel.csv"),
               ["young_modulus", "measured_speed", "moens_korteweg_speed", "womersley_speed", "relative_error_mk",
                "relative_error_womersley", "mean_iterations", "wall_s", "uncertainty", "wall_speed",
-               "plane_strain_speed", "thin_wall_speed"] + split_columns, rows)
+               "plane_strain_speed", "thin_wall_speed", "linear_theory_speed", "relative_error_linear_theory"]
+              + split_columns, rows)
     measured = [r for r in rows if r["measured_speed"]]
     plot_speeds(measured)
     benchmark = [r for r in rows if r["young_modulus"] == BENCHMARK_E]
     if benchmark:
         plot_stations(benchmark[0]["directory"])
     print(f"\n{'E [Pa]':>8} {'measured':>9} {'±':>6} {'MK thick':>9} {'error':>7} {'Womersley':>9} {'error':>7} "
-          f"{'wall':>6} {'it/win':>6} {'time':>6}")
+          f"{'theory':>7} {'error':>7} {'wall':>6} {'it/win':>6} {'time':>6}")
     for r in measured:
         print(f"{r['young_modulus']:8.0e} {r['measured_speed']:9.3f} {r['uncertainty']:6.3f} "
               f"{r['moens_korteweg_speed']:9.3f} {100 * r['relative_error_mk']:+6.1f}% {r['womersley_speed']:9.3f} "
-              f"{100 * r['relative_error_womersley']:+6.1f}% {r['wall_speed'] or 0:6.3f} {r['mean_iterations']:6.2f} "
+              f"{100 * r['relative_error_womersley']:+6.1f}% {r['linear_theory_speed']:7.3f} "
+              f"{100 * r['relative_error_linear_theory']:+6.1f}% {r['wall_speed'] or 0:6.3f} {r['mean_iterations']:6.2f} "
               f"{r['wall_s']:5.0f}s")
     total = sum(r["wall_s"] for r in rows)
     print(f"sweep: {total:.0f} s of coupled runs")
@@ -327,11 +378,13 @@ def write_csv(path, columns, rows):
 
 def plot_speeds(rows):
     fig, (axis, ratio) = plt.subplots(2, 1, figsize=(7.5, 7), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
-    grid = [STIFFNESSES[0] * (STIFFNESSES[-1] / STIFFNESSES[0]) ** (i / 60) for i in range(61)]
+    grid = [STIFFNESSES[0] * (STIFFNESSES[-1] / STIFFNESSES[0]) ** (i / 24) for i in range(25)]
     curves = [(mk_thick, "k-", "Moens–Korteweg, thick wall (Lamé, σz = 0)"),
               (mk_plane_strain, "k-.", "thick wall, plane strain"),
               (mk_thin, "k--", "Moens–Korteweg, thin wall"),
-              (lambda E: womersley(E, 1 / (PULSE * time_scale(E))), "C2:", "Womersley (thin wall, f = 1/T)")]
+              (lambda E: womersley(E, 1 / (PULSE * time_scale(E))), "C2:", "Womersley (thin wall, f = 1/T)"),
+              (linear_theory_speed, "C3-", "linear theory of this pulse and method (dispersion: wall and fluid "
+                                           "inertia, viscosity)")]
     for f, style, label in curves:
         axis.plot(grid, [f(E) for E in grid], style, lw=1.1, label=label)
         ratio.plot(grid, [f(E) / mk_thick(E) for E in grid], style, lw=1.1)
