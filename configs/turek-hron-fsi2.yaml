@@ -8,7 +8,7 @@
 # ±0.08 m: large deformation, and the fluid's mesh follows it (biharmonic mesh motion).
 # Δt = 2 ms to t = 15 s; the oscillation builds up from t ≈ 4 s and is periodic well before 13 s.
 #
-#     scripts/run configs/turek-hron-fsi2.yaml        (over an hour on 2 cores; see the known problem)
+#     scripts/run configs/turek-hron-fsi2.yaml        (117 min measured on 2 cores shared with other runs)
 #
 # What FSI2 needs beyond FSI1's set-up, each measured on the coarse fluid mesh (the run stopped
 # without it):
@@ -19,12 +19,12 @@
 #     rigidly and the mesh depends on the flag's position only. The harmonic extension from the
 #     reference mesh inverted the cells at the tip's corners at t = 9.17 s; solved incrementally
 #     (mesh-motion.incremental) it drifted, the worst mean ratio falling to 0.001 by t = 14 s.
-#     Biharmonic: worst J 0.37, worst mean ratio 0.52 over the whole run.
-# Measured on the coarse fluid mesh to 15 s (21 min, 5.3 iterations per window): uy amplitude
-# +4.6 %, frequencies +1.5 % (ux) and -3.7 % (uy), drag mean +4.4 %, lift amplitude +7.2 %.
-# On the default mesh not yet run to the end with these settings (with the incremental motion it
-# stopped at t = 14.0 s; from 12 to 14 s: uy amplitude +0.9 %, drag mean +1.3 %, lift amplitude
-# -1.7 %, uy frequency -5.1 %).
+#     Biharmonic (coarse mesh): worst J 0.37, worst mean ratio 0.52 over the whole run.
+# Measured on this mesh to 15 s (every window converged, 5.07 iterations per window; periodic from
+# t = 9.5 s): uy amplitude +4.0 %, frequencies +1.7 % (ux) and -3.5 % (uy), drag mean +3.9 %, lift
+# amplitude +5.1 %; worst J 0.37, worst mean ratio 0.45; the fluid takes 98 % of the 0.93 s per
+# window. On the coarse fluid mesh (meshes/fluid/turek-hron-fluid-coarse.geo, 21 min): +4.6 %,
+# +1.5 %, -3.7 %, +4.4 %, +7.2 %.
 #     scripts/validate turek-hron --cases fsi2
 #
 # Outputs in out/turek-hron-fsi2/: as FSI1's; quantities.csv holds the mean, amplitude and
