@@ -64,9 +64,9 @@ if(TARGET test_integration)
   # here on their own, reporting SKIP (exit 77) where the machine lets no test make namespaces.
   catch_discover_tests(test_integration TEST_SPEC "[hosts]" TEST_PREFIX "integration/hosts/"
     PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
-  # The shipped FSI scenes at full size (tagged [.long]): minutes to an hour each, label long.
+  # The shipped FSI scenes at full size (tagged [.long]): minutes to two hours each, label long.
   catch_discover_tests(test_integration TEST_SPEC "[long]" TEST_PREFIX "integration/long/"
-    EXTRA_ARGS --name long PROPERTIES LABELS long TIMEOUT 7200)
+    EXTRA_ARGS --name long PROPERTIES LABELS long TIMEOUT 10800)
 endif()
 
 # Process-level tests run the real executables: build them first.

@@ -218,7 +218,8 @@ TEST_CASE("fsi: perpendicular-flap as shipped: peak, its time and the period aga
 static void runPeriodicAsShipped(const std::string& config, std::size_t windows, double iterations) {
   const std::string out = freshDir("fsi-long-" + std::filesystem::path(config).stem().string());
   const std::string scene = sceneVariant(config, out, withoutFieldOutput({}));
-  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 7000);
+  // FSI2 took 7006 s on this 2-core machine shared with other runs.
+  const auto run = runToEnd(bin("systole"), {"run", scene}, {}, 10000);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
   std::cout << summaryOf(run);
