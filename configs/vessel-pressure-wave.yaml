@@ -17,8 +17,9 @@
 # with harmonic mesh motion. Solid: solid-fe on meshes/solid/vessel-wall.geo (hexahedra, 2
 # through the wall, 32 around, 50 along), generalized-α with ρ∞ = 0: with Newmark the pressure
 # on the axis alternates by about ±120 Pa from one window to the next (an undamped two-step
-# mode of the wall that the incompressible blood feels at once); ρ∞ = 0 damps it to 1-2 Pa and
-# moves the front by under 1 %. The interface meshes do not match: the fluid
+# mode of the wall that the incompressible blood feels at once); ρ∞ = 0 damps it to 1-2 Pa, and
+# its front is the fastest of ρ∞ = 0, 0.5, 1 (the sweep's set-up at E = 1e7: 27.02, 26.41, 26.60
+# m/s; validation/vessel.py's linear theory: 28.64). The interface meshes do not match: the fluid
 # writes nodal forces (Force), carried conservatively; the wall's Displacement comes back by
 # nearest projection onto its quads. Blood and wall weigh nearly the same (ρs/ρf = 1.2): a strong
 # added-mass effect, so the coupling is serial-implicit with IQN-ILS keeping the secant columns of
