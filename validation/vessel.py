@@ -115,11 +115,14 @@ def mk_plane_strain(E):
     return math.sqrt(E * (b * b - a * a) / (2 * RHO * (1 + NU) * ((1 - 2 * NU) * a * a + b * b)))
 
 
+def womersley_factor(omega):
+    """1 - F10(α) at angular frequency ω: Womersley's c² = c0² (1 - F10)."""
+    z = cmath.exp(0.75j * math.pi) * INNER * math.sqrt(omega * RHO / MU)  # i^{3/2} α
+    return 1 - 2 * jv(1, z) / (z * jv(0, z))
+
+
 def womersley(E, frequency):
-    alpha = INNER * math.sqrt(2 * math.pi * frequency * RHO / MU)
-    z = cmath.exp(0.75j * math.pi) * alpha  # i^{3/2} α
-    f10 = 2 * jv(1, z) / (z * jv(0, z))
-    c = mk_thin(E) * cmath.sqrt(1 - f10)
+    c = mk_thin(E) * cmath.sqrt(womersley_factor(2 * math.pi * frequency))
     return 1 / (1 / c).real
 
 
@@ -148,8 +151,7 @@ def linear_theory_speed(E):
         if w == 0:
             displacement[:, j] = spectrum[j] / K
             continue
-        x = cmath.exp(0.75j * math.pi) * INNER * math.sqrt(w * RHO / MU)
-        viscous = 1 - 2 * jv(1, x) / (x * jv(0, x))
+        viscous = womersley_factor(w)
         stiffness = K - m * w * w
         k = w / math.sqrt(stiffness * a / (2 * RHO))
         for _ in range(40):  # fixed point in k: Lamb's factor depends on ka
@@ -157,8 +159,7 @@ def linear_theory_speed(E):
             k = w / cmath.sqrt(stiffness * a / (2 * RHO) * viscous * 2 * ive(1, ka) / (ka * ive(0, ka)))
         displacement[:, j] = spectrum[j] / stiffness * np.exp(-1j * k * z)  # e^{i(ωt - kz)}, Im k < 0
     u = np.fft.irfft(displacement, n, axis=1)
-    arrivals = [half_peak_arrival(list(t), list(row)) for row in u]
-    return float(np.polyfit(arrivals, z, 1)[0])
+    return fitted_speed([(zi, half_peak_arrival(list(t), list(row))) for zi, row in zip(STATIONS, u)])[0]
 
 
 def time_scale(E):
@@ -273,13 +274,18 @@ def measure(directory, stations):
             wall.append(math.sqrt(INNER * p[peak] / (2 * RHO * u[peak])))
     if len(arrivals) < 3:
         return None, None, None, arrivals
+    slope, error = fitted_speed(arrivals)
+    return slope, error, statistics.median(wall) if wall else None, arrivals
+
+
+def fitted_speed(arrivals):
+    """Least-squares slope of station position against arrival time, and its standard error."""
     n = len(arrivals)
     zm, tm = sum(z for z, _ in arrivals) / n, sum(t for _, t in arrivals) / n
     stt = sum((t - tm) ** 2 for _, t in arrivals)
     slope = sum((t - tm) * (z - zm) for z, t in arrivals) / stt
     residual = sum((z - zm - slope * (t - tm)) ** 2 for z, t in arrivals)
-    error = math.sqrt(residual / (n - 2) / stt)
-    return slope, error, statistics.median(wall) if wall else None, arrivals
+    return slope, math.sqrt(residual / (n - 2) / stt)
 
 
 def run_stats(directory):
@@ -386,8 +392,9 @@ def plot_speeds(rows):
               (linear_theory_speed, "C3-", "linear theory of this pulse and method (dispersion: wall and fluid "
                                            "inertia, viscosity)")]
     for f, style, label in curves:
-        axis.plot(grid, [f(E) for E in grid], style, lw=1.1, label=label)
-        ratio.plot(grid, [f(E) / mk_thick(E) for E in grid], style, lw=1.1)
+        speeds = [f(E) for E in grid]
+        axis.plot(grid, speeds, style, lw=1.1, label=label)
+        ratio.plot(grid, [c / mk_thick(E) for c, E in zip(speeds, grid)], style, lw=1.1)
     E = [r["young_modulus"] for r in rows]
     axis.errorbar(E, [r["measured_speed"] for r in rows], yerr=[r["uncertainty"] for r in rows], fmt="o",
                   color="C0", capsize=3, label="Systole: half-peak arrival, 6 stations")
