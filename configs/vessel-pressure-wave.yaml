@@ -11,23 +11,28 @@
 # wave (1D theory) instead of reflecting it, so what the stations see near the outlet is still
 # the incoming pulse (a traction-free outlet, p = 0, reflects it with the opposite sign).
 #
-# Fluid: navier-stokes on meshes/fluid/vessel-lumen.geo (tetrahedra of 1.25 mm), stabilized P1–P1
-# (Taylor–Hood, at 30x the cost, moved the fronts 0.1-0.15 ms earlier and kept the peaks up to
-# 15 % higher on this mesh), BDF2, ALE
-# with harmonic mesh motion. Solid: solid-fe on meshes/solid/vessel-wall.geo (hexahedra, 2
-# through the wall, 32 around, 50 along), generalized-α with ρ∞ = 0: with Newmark the pressure
+# Fluid: navier-stokes on meshes/fluid/vessel-lumen.geo (cells of 1.25 mm across, 2 mm layers
+# along the tube, and four graded rings at the wall from 0.06 mm: on uniform tetrahedra the no-slip
+# wall held back the cells touching it, half of the lumen, and the wave ran 5-6 % slow; the .geo
+# says why), stabilized P1–P1 (Taylor–Hood cost 30x as much on uniform cells), BDF2, ALE with
+# harmonic mesh motion. Solid: solid-fe on meshes/solid/vessel-wall.geo (hexahedra, 2 through the
+# wall, 32 around, 50 along), generalized-α with ρ∞ = 0: with Newmark the pressure
 # on the axis alternates by about ±120 Pa from one window to the next (an undamped two-step
 # mode of the wall that the incompressible blood feels at once); ρ∞ = 0 damps it to 1-2 Pa, and
-# its front is the fastest of ρ∞ = 0, 0.5, 1 (the sweep's set-up at E = 1e7: 27.02, 26.41, 26.60
-# m/s; validation/vessel.py's linear theory: 28.64). The interface meshes do not match: the fluid
-# writes nodal forces (Force), carried conservatively; the wall's Displacement comes back by
-# nearest projection onto its quads. Blood and wall weigh nearly the same (ρs/ρf = 1.2): a strong
+# its front was the fastest of ρ∞ = 0, 0.5, 1 (the sweep's set-up at E = 1e7 on the earlier
+# uniform lumen). The interface meshes do not match (24 fluid cells around, 32 solid ones; 2 mm
+# and 1 mm along): the fluid writes its wall traction (Traction, the nodal force over the node's
+# share of the wall), interpolated onto the wall by nearest projection and integrated there by the
+# solid; the wall's Displacement comes back the same way. (Nodal forces carried conservatively
+# from the coarser fluid surface loaded the wall unevenly: 6 % less displacement at the stations
+# and a front 2-3 % slower.) Blood and wall weigh nearly the same (ρs/ρf = 1.2): a strong
 # added-mass effect, so the coupling is serial-implicit with IQN-ILS keeping the secant columns of
 # the last 30 windows (300 columns; the default 50 columns hold only 5 windows: 9.2 iterations per
-# window instead of 6.6). Δt = 0.1 ms, 10 ms: the front reaches z = 40 mm at about 8.5 ms.
+# window instead of 6.6, measured on the earlier lumen). Δt = 0.1 ms, 10 ms: the front reaches
+# z = 40 mm at about 8.5 ms.
 #
 # The parallel variant (both solvers at once): coupling.scheme: parallel-implicit, IQN-ILS on
-# data [Displacement, Force] and both in the convergence list (the stability label runs it: 19
+# data [Displacement, Traction] and both in the convergence list (the stability label runs it: 19
 # iterations per window on the coarse meshes, against 9 serial).
 #
 #     scripts/run configs/vessel-pressure-wave.yaml          (about a minute on 2 cores)
@@ -66,7 +71,7 @@ participants:
         outlet: {type: resistance, resistance: 6.5e7}
         wall: {type: wall}
       mesh-motion: {method: harmonic}
-      interface: {group: wall, write: force}
+      interface: {group: wall, write: traction}
       output:
         dir: out/vessel-pressure-wave/fluid
         every: 10
@@ -81,14 +86,14 @@ participants:
       boundary: [{group: ends, type: fixed}]
       time: {scheme: generalized-alpha, spectral-radius: 0}
       interface: inner
-      read-data: Force
+      read-data: Traction
       output: {dir: out/vessel-pressure-wave/solid, fields-every: 10}
 
 coupling:
   scheme: serial-implicit
   order: [Fluid, Solid]
   exchange:
-    - {data: Force, from: Fluid, to: Solid, mapping: {method: nearest-projection, constraint: conservative}}
+    - {data: Traction, from: Fluid, to: Solid, mapping: nearest-projection}
     - {data: Displacement, from: Solid, to: Fluid, mapping: nearest-projection}
   convergence:
     - {data: Displacement, relative: 1.0e-5}

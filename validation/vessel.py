@@ -10,19 +10,25 @@ and Womersley.
           plane_strain_speed, thin_wall_speed, time split columns), vessel-wave-speed.png
           (speed against E with the analytical curves) and vessel-stations.png (E = 3e5: the wall
           displacement passing the stations).
---study   at E = 3e5: coarser and finer meshes, longer and shorter time steps, and the
-          benchmark's own 3 ms step pulse -> out/validation/vessel-study.csv
+--study   at E = 3e5: a coarser mesh, finer wall rings in the lumen, longer and
+          shorter time steps, and the benchmark's own 3 ms step pulse -> out/validation/vessel-study.csv
+--jobs N  coupled runs at once (default 2).
 --reuse   takes a run's existing output instead of running it again.
 
 The sweep's tube and pulse. Moens–Korteweg is the long-wave limit: a wave that is not long
 against the radius travels slower, c² = c_MK² 2 I1(ka) / (ka I0(ka)) for wavenumber k (Lamb
 1898: the fluid's radial inertia), and the benchmark's 3 ms step pulse is about 16 mm long,
 ka ≈ 2 (case "benchmark" of the study measures it). The sweep drives the tube with a smooth pulse
-p = 1333.2 (1 - cos(2π t / T)) / 2 for t < T = 10 ms (at E = 3e5: about 50 mm long, ka ≈ 0.6,
+p = P (1 - cos(2π t / T)) / 2 for t < T = 10 ms (at E = 3e5: about 50 mm long, ka ≈ 0.6,
 Lamb's factor 0.97), in a tube twice as long (L = 100 mm; stations every 10 mm from z = 25 to
 75 mm): within about 15 mm of the clamped ends the wall is held (in the 50 mm benchmark tube the
 first and last 7.5 mm segments measured 14 % slower than the middle ones). The resistance outlet
-(R = ρ c / (π a²)) lets the wave leave.
+(R = ρ c / (π a²)) lets the wave leave. The amplitude P is the benchmark's 1333.2 Pa at E = 1e7
+and in proportion to E below it (13.3 Pa at 1e5): every run inflates the wall by 0.07 %, so the
+wave is linear, as the theories below are. At 1333.2 Pa a soft wall is not: the blood moves at
+u = p / (ρ c), 2.6 % of c at the half peak at E = 3e5 and 7.8 % at 1e5, and the inflated radius
+adds 0.7 % and 1.9 %; a long wave's half peak then travels at u + c (1D simple-wave theory), about
+3 % and 10 % faster (study cases amplitude-3e5 and amplitude-1e5 measure it).
 
 Stiffer walls carry faster waves: a run at E scales the time (Δt, the pulse, the end time) by
 sqrt(3e5 / E) = c(3e5) / c(E), which keeps the pulse's length in space, the steps per pulse and
@@ -43,8 +49,8 @@ Analytical speeds (a = 5 mm inner radius, h = 1 mm wall, b = a + h; ρ the blood
                   c² = E (b² - a²) / (2 ρ ((1 - ν) a² + (1 + ν) b²)), which tends to the thin-wall
                   c0 = sqrt(E h / (2 ρ a)) for h << a. No axial stress because a pulse shorter than
                   the tube inflates a stretch of wall that can shorten freely (its axial strain
-                  leaves as a wall wave at sqrt(E / ρs)); the measured wall_speed confirms it (at
-                  E = 3e5: within 2 % of this form, 5 % below the plane-strain one).
+                  leaves as a wall wave at sqrt(E / ρs)); the measured wall_speed confirms it (within
+                  0.5 % of this form at every E, 3.3 % below the plane-strain one).
   plane_strain    the same with no axial strain, c² = E (b² - a²) / (2 ρ (1 + ν) ((1 - 2ν) a² + b²)):
                   the wall's static response to a uniform pressure between clamped ends.
   womersley       the real phase speed 1 / Re(1 / c) of Womersley's (1957) complex
@@ -56,19 +62,19 @@ Analytical speeds (a = 5 mm inner radius, h = 1 mm wall, b = a + h; ρ the blood
                   radial inertia, the fluid's radial inertia (Lamb) and viscosity (Womersley); see
                   linear_theory_speed(). Between 2.1 % (E = 1e7) and 2.8 % (1e5) below
                   moens_korteweg: the part of the gap that is physics, not discretization. The
-                  rest, relative_error_linear_theory, is the solvers'. At E = 1e5 the wall's radial
-                  strain reaches 7 % and the wave speeds up with the inflated radius, which no
-                  linear theory has.
+                  rest, relative_error_linear_theory, is the solvers'.
 Exit 0 when every stiffness is within 5 % of the thick-wall Moens–Korteweg speed.
 """
 import argparse
 import cmath
+import concurrent.futures
 import csv
 import math
 import os
 import statistics
 import subprocess
 import sys
+import time
 
 import matplotlib
 
@@ -162,6 +168,12 @@ def linear_theory_speed(E):
     return fitted_speed([(zi, half_peak_arrival(list(t), list(row))) for zi, row in zip(STATIONS, u)])[0]
 
 
+def sweep_amplitude(E):
+    """The sweep's pulse amplitude: the benchmark's 1333.2 Pa at E = 1e7, in proportion to E below,
+    so that every run inflates the wall by the same 0.07 % (3.6 µm) and the wave stays linear."""
+    return AMPLITUDE * E / STIFFNESSES[-1]
+
+
 def time_scale(E):
     return mk_thick(BENCHMARK_E) / mk_thick(E)
 
@@ -171,11 +183,14 @@ def station_name(z):
 
 
 def variant(name, E=BENCHMARK_E, fluid_h=None, wall_cells=None, dt=None, benchmark=False,
-            length=LENGTH, stations=STATIONS, end=END):
+            length=LENGTH, stations=STATIONS, end=END, rings=None, amplitude=None, linear_solver=None):
     """A copy of the scene in out/validation/vessel/<name>.yaml (absolute mesh paths, own .geo
     copies): the sweep's long tube and smooth pulse at E, or with `benchmark` the scene's own
     tube and 3 ms step pulse (run 3 ms longer so the peaks pass z = 40 mm). `wall_cells`: hoop
-    cells per quarter, radial cells, axial cells per 50 mm. Returns (path, dir, stations)."""
+    cells per quarter, radial cells, axial cells per 50 mm. `rings`: the lumen's wall rings (count,
+    first thickness, growth factor). `amplitude`: the smooth pulse's peak [Pa] (default
+    sweep_amplitude(E)). `linear_solver`: the fluid's, when not the scene's. Returns (path, dir,
+    stations)."""
     s = yaml.safe_load(yaml.safe_dump(BASE))
     fluid, solid = s["participants"]["Fluid"]["settings"], s["participants"]["Solid"]["settings"]
     scale = time_scale(E)
@@ -188,16 +203,22 @@ def variant(name, E=BENCHMARK_E, fluid_h=None, wall_cells=None, dt=None, benchma
         inlet["times"] = [t * scale for t in inlet["times"]]
     else:
         s["time"]["end"] = end * scale
-        pulse, samples = PULSE * scale, 80
+        pulse, samples, peak = PULSE * scale, 80, amplitude or sweep_amplitude(E)
         times = [pulse * i / samples for i in range(samples + 1)] + [pulse * 100]
-        values = [AMPLITUDE * (1 - math.cos(2 * math.pi * t / pulse)) / 2 for t in times[:-1]] + [0.0]
+        values = [peak * (1 - math.cos(2 * math.pi * t / pulse)) / 2 for t in times[:-1]] + [0.0]
         fluid["boundaries"]["inlet"]["pressure"] = {"type": "table", "times": times, "values": values}
     fluid["boundaries"]["outlet"]["resistance"] = RHO * mk_thick(E) / (math.pi * INNER**2)
     solid["material"]["young-modulus"] = E
+    if linear_solver:
+        fluid["linear-solver"] = linear_solver
     directory = os.path.join(OUT, "vessel", name)
     os.makedirs(directory, exist_ok=True)
     hoop, radial, axial = wall_cells or (8, 2, 50)
-    fluid["mesh"] = geo_copy("fluid/vessel-lumen.geo", directory, {"L": length, "h": fluid_h or 0.00125})
+    h = fluid_h or 0.00125  # the lumen's in-plane size; its axial layers are 1.6 h (2 mm by default)
+    lumen = {"L": length, "h": h, "hz": 1.6 * h}
+    if rings:
+        lumen.update(zip(("layers", "first", "ratio"), rings))
+    fluid["mesh"] = geo_copy("fluid/vessel-lumen.geo", directory, lumen)
     solid["mesh"]["file"] = geo_copy("solid/vessel-wall.geo", directory,
                                      {"L": length, "hoop": hoop, "radial": radial,
                                       "axial": round(axial * length / 0.05)})
@@ -297,12 +318,26 @@ def run_stats(directory):
     return sum(iterations) / len(iterations), sum(float(r["wall_s"]) for r in rows), split
 
 
-def sweep(reuse):
+def sweep_name(E):
+    return f"E{E:.0e}".replace("+0", "").replace("+", "")
+
+
+def run_all(cases, reuse, jobs):
+    """Runs (name, path, directory) cases, `jobs` at a time: a serial-implicit run keeps about one
+    core busy (its solvers take turns), so two at once use this 2-core machine."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for future in [pool.submit(run, name, path, directory, reuse) for name, path, directory in cases]:
+            future.result()
+
+
+def sweep(reuse, jobs):
     rows = []
+    cases = {E: variant(sweep_name(E), E) for E in STIFFNESSES}
+    start = time.time()
+    run_all([(sweep_name(E), path, directory) for E, (path, directory, _) in cases.items()], reuse, jobs)
+    elapsed = time.time() - start
     for E in STIFFNESSES:
-        name = f"E{E:.0e}".replace("+0", "").replace("+", "")
-        path, directory, stations = variant(name, E)
-        run(name, path, directory, reuse)
+        name, (path, directory, stations) = sweep_name(E), cases[E]
         speed, error, wall_speed, _ = measure(directory, stations)
         iterations, wall, split = run_stats(directory)
         mk, wo, theory = mk_thick(E), womersley(E, 1 / (PULSE * time_scale(E))), linear_theory_speed(E)
@@ -341,35 +376,46 @@ def sweep(reuse):
               f"{100 * r['relative_error_linear_theory']:+6.1f}% {r['wall_speed'] or 0:6.3f} {r['mean_iterations']:6.2f} "
               f"{r['wall_s']:5.0f}s")
     total = sum(r["wall_s"] for r in rows)
-    print(f"sweep: {total:.0f} s of coupled runs")
+    print(f"sweep: {total:.0f} s of coupled runs, {elapsed:.0f} s from start to end ({jobs} at once)")
     return len(measured) == len(rows) and all(abs(r["relative_error_mk"]) <= TOLERANCE for r in measured)
 
 
-def study(reuse, swept):
+def study(reuse, swept, jobs):
     """`swept`: the sweep ran in this invocation, so its E = 3e5 run is the study's default."""
-    cases = [  # name, fluid h, wall cells (hoop per quarter, radial, axial per 50 mm), dt, pulse
-        ("coarse", 0.0016, (6, 2, 40), None, False),
-        ("default", None, None, None, False),
-        ("fine", 0.001, (10, 3, 64), None, False),
-        ("dt-2e-4", None, None, 2.0e-4, False),
-        ("dt-5e-5", None, None, 5.0e-5, False),
-        ("benchmark", None, None, None, True),
+    cases = [  # name, E, fluid h, wall cells (hoop per quarter, radial, axial per 50 mm), dt, pulse, rings,
+        #        amplitude, fluid linear solver
+        # The coarse lumen's first ring is 43 times thinner than its layers: ILU(0) broke down there.
+        ("coarse", BENCHMARK_E, 0.0016, (6, 2, 40), None, False, None, None, "lagged-lu"),
+        ("default", BENCHMARK_E, None, None, None, False, None, None, None),
+        ("rings-fine", BENCHMARK_E, None, None, None, False, (5, 0.00003, 2.5), None, None),  # 0.03 mm first
+        ("dt-2e-4", BENCHMARK_E, None, None, 2.0e-4, False, None, None, None),
+        ("dt-5e-5", BENCHMARK_E, None, None, 5.0e-5, False, None, None, None),
+        ("amplitude-3e5", BENCHMARK_E, None, None, None, False, None, AMPLITUDE, None),  # 1333.2 Pa: 2.2 % strain
+        ("amplitude-1e5", 1.0e5, None, None, None, False, None, AMPLITUDE, None),  # 7 % strain
+        ("benchmark", BENCHMARK_E, None, None, None, True, None, None, None),
     ]
-    rows = []
-    for name, h, cells, dt, benchmark in cases:
+    rows, runs = [], []
+    for name, E, h, cells, dt, benchmark, rings, amplitude, solver in cases:
         run_name = "E3e5" if name == "default" else "study-" + name  # the sweep's run
-        path, directory, stations = variant(run_name, fluid_h=h, wall_cells=cells, dt=dt, benchmark=benchmark)
-        run(run_name, path, directory, reuse or (swept and name == "default"))
+        runs.append((run_name, *variant(run_name, E, fluid_h=h, wall_cells=cells, dt=dt, benchmark=benchmark,
+                                        rings=rings, amplitude=amplitude, linear_solver=solver)))
+    run_all([(n, p, d) for n, p, d, _ in runs if not (swept and n == "E3e5")], reuse, jobs)
+    for (name, E, h, cells, dt, benchmark, rings, amplitude, _), (_, path, directory, stations) in zip(cases, runs):
         speed, error, wall_speed, _ = measure(directory, stations)
         iterations, wall, _ = run_stats(directory)
-        rows.append({"case": name, "pulse": "3 ms step, 50 mm tube" if benchmark else "10 ms raised cosine",
+        rows.append({"case": name, "young_modulus": E,
+                     "pulse": "3 ms step, 50 mm tube" if benchmark else "10 ms raised cosine",
+                     "amplitude": AMPLITUDE if benchmark else amplitude or sweep_amplitude(E),
+                     "linear_theory_speed": None if benchmark else linear_theory_speed(E),
                      "fluid_h": h or 0.00125, "wall_cells": "x".join(map(str, cells or (8, 2, 50))),
+                     "wall_rings": "x".join(map(str, rings or (4, 0.00006, 2.5))),
                      "dt": dt or BASE["time"]["window"], "measured_speed": speed, "uncertainty": error,
                      "wall_speed": wall_speed, "mean_iterations": iterations, "wall_s": wall})
         print(f"vessel study {name}: c = {speed:.3f} ± {error:.3f} m/s, {iterations:.2f} iterations per window, "
               f"{wall:.0f} s", flush=True)
     write_csv(os.path.join(OUT, "vessel-study.csv"),
-              ["case", "pulse", "fluid_h", "wall_cells", "dt", "measured_speed", "uncertainty", "wall_speed",
+              ["case", "young_modulus", "pulse", "amplitude", "fluid_h", "wall_cells", "wall_rings", "dt",
+               "linear_theory_speed", "measured_speed", "uncertainty", "wall_speed",
                "mean_iterations", "wall_s"], rows)
     return rows
 
@@ -441,14 +487,15 @@ def main():
     parser.add_argument("--sweep", action="store_true", help="the five-stiffness sweep")
     parser.add_argument("--study", action="store_true", help="the mesh and time-step study at E = 3e5")
     parser.add_argument("--reuse", action="store_true", help="take existing outputs instead of running")
+    parser.add_argument("--jobs", type=int, default=2, help="coupled runs at once (default 2: one per core)")
     args = parser.parse_args()
     both = not args.sweep and not args.study
     os.makedirs(OUT, exist_ok=True)
     passed = True
     if args.sweep or both:
-        passed = sweep(args.reuse)
+        passed = sweep(args.reuse, args.jobs)
     if args.study or both:
-        study(args.reuse, args.sweep or both)
+        study(args.reuse, args.sweep or both, args.jobs)
     return 0 if passed else 1
 
 

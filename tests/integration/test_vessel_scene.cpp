@@ -47,3 +47,34 @@ TEST_CASE("fsi: vessel-pressure-wave as shipped: converges in <= 7.5 iterations 
             << front.arrivals.size() << " stations, thick-wall Moens-Korteweg " << expected << " m/s\n";
   CHECK(std::abs(front.speed - expected) <= 0.15 * expected);
 }
+
+// The lumen mesh as shipped (meshes/fluid/vessel-lumen.geo) in a rigid tube: a pressure drop p0
+// over the length L, applied at t = 0, accelerates the core as in an inviscid fluid, u = p0 t /
+// (ρ L), while the Stokes layer is thinner than the first wall ring (sqrt(ν t) = 0.05 mm at 1 ms).
+// On uniform tetrahedra the no-slip wall held back the cells touching it, half of the lumen, and
+// the core ran 4-18 % off (the vessel's wave 5-6 % slow); the graded rings leave 2.4 % there.
+TEST_CASE("vessel lumen: a pressure drop accelerates the core of a rigid tube as inviscid flow",
+          "[integration][fluid]") {
+  const std::string out = freshDir("vessel-lumen-rigid");
+  const double p0 = 1333.2, length = 0.05, density = 1000, end = 1e-3;
+  std::ofstream(out + "/scene.yaml")
+      << "scene: rigid-lumen\ntime: {window: 1.0e-4, end: " << end << "}\nparticipants:\n  Fluid:\n"
+      << "    solver: systole-fluid\n    model: navier-stokes\n    mesh: Fluid-Wall\n    settings:\n"
+      << "      mesh: " << source("meshes/fluid/vessel-lumen.geo") << "\n"
+      << "      density: " << density << "\n      viscosity: 0.003\n      time-step: 1.0e-4\n      element: p1p1\n"
+      << "      boundaries:\n"
+      << "        inlet: {type: pressure-inlet, pressure: {type: table, times: [0, 1], values: [" << p0 << ", " << p0 << "]}}\n"
+      << "        outlet: {type: traction-free}\n        wall: {type: wall}\n"
+      << "      output: {dir: " << out << ", every: 0, watch: {z10: [0, 0, 0.01], z20: [0, 0, 0.02], z30: [0, 0, 0.03], z40: [0, 0, 0.04]}}\n";
+  const auto run = runToEnd(bin("systole-fluid"), {"--standalone", out + "/scene.yaml"}, {}, 120);
+  INFO(run.out << run.err);
+  REQUIRE(run.status.success());
+  for (const double z : {0.01, 0.02, 0.03, 0.04}) { // on layers of the mesh: the watch is a vertex
+    const auto watch = readCsv(out + "/watch-z" + std::to_string(static_cast<int>(z * 1000 + 0.5)) + ".csv");
+    const double t = watch.at("time").back(), uz = watch.at("uz").back(), p = watch.at("p").back();
+    INFO("z = " << z << ": uz " << uz << " m/s, p " << p << " Pa at t = " << t);
+    CHECK(t == Approx(end));
+    CHECK(uz == Approx(p0 * t / (density * length)).epsilon(0.01));
+    CHECK(p == Approx(p0 * (1 - z / length)).epsilon(0.01));
+  }
+}

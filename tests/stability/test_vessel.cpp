@@ -65,9 +65,9 @@ TEST_CASE("vessel: quasi-Newton converges in every window", "[stability]") {
 TEST_CASE("vessel: parallel-implicit with IQN-ILS on both data converges in every window", "[stability]") {
   // The scene's parallel variant: both solvers at once, both data accelerated and converged.
   const VesselResult r = runVessel(
-      "parallel", "{method: iqn-ils, data: [Displacement, Force], initial-relaxation: 0.1, reuse-windows: 30, columns: 300}",
+      "parallel", "{method: iqn-ils, data: [Displacement, Traction], initial-relaxation: 0.1, reuse-windows: 30, columns: 300}",
       {{"coupling.scheme", "parallel-implicit"},
-       {"coupling.convergence", "[{data: Displacement, relative: 1.0e-5}, {data: Force, relative: 1.0e-5}]"}});
+       {"coupling.convergence", "[{data: Displacement, relative: 1.0e-5}, {data: Traction, relative: 1.0e-5}]"}});
   INFO(r.log);
   WARN("parallel-implicit: " << mean(r.iterations) << " iterations per window"); // 19.1 measured (serial: 8.9)
   CHECK(r.success);

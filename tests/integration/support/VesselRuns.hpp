@@ -52,13 +52,15 @@ inline std::string geoCopy(const std::string& geo, const std::string& dir,
   return path;
 }
 
-/// The vessel scene in `dir`, with `overrides`; `coarse`: tetrahedra of 2.5 mm and a wall of
-/// 4 x 1 x 20 hexahedra per quarter (the stability grid's size: seconds per run).
+/// The vessel scene in `dir`, with `overrides`; `coarse`: a lumen of 2.5 mm cells in 4 mm layers
+/// with two wall rings (0.3 and 0.9 mm) and a wall of 4 x 1 x 20 hexahedra per quarter (the
+/// stability grid's size: seconds per run).
 inline std::string vesselVariant(const std::string& dir, std::vector<std::pair<std::string, std::string>> overrides,
                                  bool coarse) {
   if (coarse) {
     overrides.push_back({"participants.Fluid.settings.mesh",
-                         geoCopy("meshes/fluid/vessel-lumen.geo", dir, {{"h", "0.0025"}})});
+                         geoCopy("meshes/fluid/vessel-lumen.geo", dir,
+                                 {{"h", "0.0025"}, {"hz", "0.004"}, {"layers", "2"}, {"first", "0.0003"}, {"ratio", "3"}})});
     overrides.push_back({"participants.Solid.settings.mesh.file",
                          geoCopy("meshes/solid/vessel-wall.geo", dir, {{"hoop", "4"}, {"radial", "1"}, {"axial", "20"}})});
   }
