@@ -32,8 +32,8 @@
 # z = 40 mm at about 8.5 ms.
 #
 # The parallel variant (both solvers at once): coupling.scheme: parallel-implicit, IQN-ILS on
-# data [Displacement, Traction] and both in the convergence list (the stability label runs it: 19
-# iterations per window on the coarse meshes, against 9 serial).
+# data [Displacement, Traction] and both in the convergence list (the stability label runs it: 15
+# iterations per window on the coarse meshes, against 8.3 serial).
 #
 #     scripts/run configs/vessel-pressure-wave.yaml          (about a minute on 2 cores)
 #     scripts/validate vessel        the wave speed against Moens–Korteweg and Womersley, five

@@ -8,10 +8,11 @@
 // Why the graded rings: on P1 cells the no-slip wall holds back every cell that touches it. On
 // uniform 1.25 mm tetrahedra those cells were half of the lumen (the wall nodes' shape functions
 // 27 % of it): pushed by a pressure gradient, the mesh carried the flow of a lumen about 17 %
-// narrower, the core of a rigid tube ran 4-18 % off the inviscid speed, and the pressure wave travelled 5-6 %
-// slower than the linear theory of validation/vessel.py. The real boundary layer is Stokes' of
-// thickness sqrt(2 ν / ω) ≈ 0.1 mm at the sweep's frequencies (0.04 mm at E = 1e7); with a first
-// ring of 0.06 mm the wall's cells are 2.4 % of the lumen (its nodes' share 1.2 %).
+// narrower, the core of a rigid tube ran 4-18 % off the inviscid speed, and the pressure wave
+// travelled 5-6 % slower than the linear theory of validation/vessel.py. The real boundary
+// layer is Stokes' of thickness sqrt(2 ν / ω) ≈ 0.1 mm at the sweep's frequencies (0.04 mm at
+// E = 1e7); with a first ring of 0.06 mm the wall's cells are 2.4 % of the lumen (its nodes'
+// share 1.2 %).
 DefineConstant[ R = 0.005, L = 0.05, h = 0.00125, hz = 0.002 ];
 DefineConstant[ layers = 4, first = 0.00006, ratio = 2.5 ];
 hoop = Round(Pi * R / (2 * h));             // cells per quarter of the circle

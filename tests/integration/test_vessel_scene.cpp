@@ -1,12 +1,14 @@
 // configs/vessel-pressure-wave.yaml, the 3D elastic vessel, as shipped (mesh, Δt, 3 ms pulse, to
 // t = 10 ms) without field output: every window converges within the issue's 7.5 iterations per
-// window (6.1 measured), the scene's quantities come out in order along the tube, and the front
+// window (6.8 measured), the scene's quantities come out in order along the tube, and the front
 // (half-peak arrival of the radial wall displacement) travels within 15 % of the thick-wall
 // Moens–Korteweg speed. The benchmark's short pulse is dispersive and its front slower than the
-// long-wave speed (measured -12 %; validation/vessel.py says why and measures the long wave
-// within 5 %). Named "fsi: ..." so .ci/run leaves it out of the sanitizer pass.
+// long-wave speed (measured -6.6 %; validation/vessel.py says why and measures the long wave
+// within 3.3 %). Named "fsi: ..." so .ci/run leaves it out of the sanitizer pass.
 #include "support/VesselRuns.hpp"
 
+#include <cmath>
+#include <fstream>
 #include <iostream>
 #include <numeric>
 
@@ -53,24 +55,38 @@ TEST_CASE("fsi: vessel-pressure-wave as shipped: converges in <= 7.5 iterations 
 // (ρ L), while the Stokes layer is thinner than the first wall ring (sqrt(ν t) = 0.05 mm at 1 ms).
 // On uniform tetrahedra the no-slip wall held back the cells touching it, half of the lumen, and
 // the core ran 4-18 % off (the vessel's wave 5-6 % slow); the graded rings leave 2.4 % there.
-TEST_CASE("vessel lumen: a pressure drop accelerates the core of a rigid tube as inviscid flow",
+TEST_CASE("navier-stokes on the vessel lumen: a pressure drop accelerates the core of a rigid tube "
+          "as inviscid flow",
           "[integration][fluid]") {
   const std::string out = freshDir("vessel-lumen-rigid");
-  const double p0 = 1333.2, length = 0.05, density = 1000, end = 1e-3;
-  std::ofstream(out + "/scene.yaml")
-      << "scene: rigid-lumen\ntime: {window: 1.0e-4, end: " << end << "}\nparticipants:\n  Fluid:\n"
-      << "    solver: systole-fluid\n    model: navier-stokes\n    mesh: Fluid-Wall\n    settings:\n"
-      << "      mesh: " << source("meshes/fluid/vessel-lumen.geo") << "\n"
-      << "      density: " << density << "\n      viscosity: 0.003\n      time-step: 1.0e-4\n      element: p1p1\n"
-      << "      boundaries:\n"
-      << "        inlet: {type: pressure-inlet, pressure: {type: table, times: [0, 1], values: [" << p0 << ", " << p0 << "]}}\n"
-      << "        outlet: {type: traction-free}\n        wall: {type: wall}\n"
-      << "      output: {dir: " << out << ", every: 0, watch: {z10: [0, 0, 0.01], z20: [0, 0, 0.02], z30: [0, 0, 0.03], z40: [0, 0, 0.04]}}\n";
+  const double p0 = 1333.2, length = 0.05, density = 1000, end = 1e-3; // as the scene's below
+  std::ofstream(out + "/scene.yaml") << R"(scene: rigid-lumen
+time: {window: 1.0e-4, end: 1.0e-3}
+participants:
+  Fluid:
+    solver: systole-fluid
+    model: navier-stokes
+    mesh: Fluid-Wall
+    settings:
+      mesh: )" << source("meshes/fluid/vessel-lumen.geo") << R"(
+      density: 1000
+      viscosity: 0.003
+      time-step: 1.0e-4
+      element: p1p1
+      boundaries:
+        inlet: {type: pressure-inlet, pressure: {type: table, times: [0, 1], values: [1333.2, 1333.2]}}
+        outlet: {type: traction-free}
+        wall: {type: wall}
+      output:
+        dir: )" << out << R"(
+        every: 0
+        watch: {z10: [0, 0, 0.01], z20: [0, 0, 0.02], z30: [0, 0, 0.03], z40: [0, 0, 0.04]}
+)";
   const auto run = runToEnd(bin("systole-fluid"), {"--standalone", out + "/scene.yaml"}, {}, 120);
   INFO(run.out << run.err);
   REQUIRE(run.status.success());
   for (const double z : {0.01, 0.02, 0.03, 0.04}) { // on layers of the mesh: the watch is a vertex
-    const auto watch = readCsv(out + "/watch-z" + std::to_string(static_cast<int>(z * 1000 + 0.5)) + ".csv");
+    const auto watch = readCsv(out + "/watch-z" + std::to_string(std::lround(z * 1000)) + ".csv");
     const double t = watch.at("time").back(), uz = watch.at("uz").back(), p = watch.at("p").back();
     INFO("z = " << z << ": uz " << uz << " m/s, p " << p << " Pa at t = " << t);
     CHECK(t == Approx(end));
