@@ -257,6 +257,7 @@ def run(name, path, directory, reuse):
         print(f"vessel {name}: reusing {os.path.relpath(directory, ROOT)}", flush=True)
         return
     print(f"vessel {name}: running {os.path.relpath(path, ROOT)}", flush=True)
+    os.makedirs(directory, exist_ok=True)
     with open(os.path.join(directory, "run.log"), "w") as log:
         result = subprocess.run([SYSTOLE, "run", path, "--quiet"], cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     if result.returncode != 0:
@@ -283,7 +284,10 @@ def measure(directory, stations):
     """speed, its standard error, the wall's Bramwell–Hill speed, and (z, arrival) per station."""
     arrivals, wall = [], []
     for z in stations:
-        t, u = read_columns(os.path.join(directory, f"watch-{station_name(z)}.csv"), "time", "Displacement_x")
+        watch = os.path.join(directory, f"watch-{station_name(z)}.csv")
+        if not os.path.exists(watch):
+            continue  # the run failed before its first window
+        t, u = read_columns(watch, "time", "Displacement_x")
         arrival = half_peak_arrival(t, u)
         if arrival is None:
             continue
@@ -376,7 +380,7 @@ def sweep(reuse, jobs):
               f"{100 * r['relative_error_linear_theory']:+6.1f}% {r['wall_speed'] or 0:6.3f} {r['mean_iterations']:6.2f} "
               f"{r['wall_s']:5.0f}s")
     total = sum(r["wall_s"] for r in rows)
-    print(f"sweep: {total:.0f} s of coupled runs, {elapsed:.0f} s from start to end ({jobs} at once)")
+    print(f"sweep: {total:.0f} s of coupled runs" + ("" if reuse else f", {elapsed:.0f} s from start to end ({jobs} at once)"))
     return len(measured) == len(rows) and all(abs(r["relative_error_mk"]) <= TOLERANCE for r in measured)
 
 
@@ -402,6 +406,9 @@ def study(reuse, swept, jobs):
     run_all([(n, p, d) for n, p, d, _ in runs if not (swept and n == "E3e5")], reuse, jobs)
     for (name, E, h, cells, dt, benchmark, rings, amplitude, _), (_, path, directory, stations) in zip(cases, runs):
         speed, error, wall_speed, _ = measure(directory, stations)
+        if speed is None:
+            print(f"vessel study {name}: no speed (see {directory}/run.log)", file=sys.stderr)
+            continue
         iterations, wall, _ = run_stats(directory)
         rows.append({"case": name, "young_modulus": E,
                      "pulse": "3 ms step, 50 mm tube" if benchmark else "10 ms raised cosine",
