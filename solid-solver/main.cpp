@@ -119,13 +119,17 @@ void runTubeWall(const CommandLine& args, const std::string& meshName,
   participant.finalize();
 }
 
-// Coupled solid-fe: interface nodes are the coupling vertices.
+// A coupled solid-fe needs its interface group; checked by --check too, before any mesh is read.
+void requireInterface(const CommandLine& args, const systole::solid::SolidFeSettings& settings) {
+  if (settings.interfaceGroup.empty())
+    throw systole::ConfigError(args.scene + ": participants." + args.participant +
+                               ".settings.interface: name the boundary group coupled to the fluid");
+}
+
+// Coupled solid-fe: interface nodes are the coupling vertices (pre: requireInterface).
 void runSolidFe(const CommandLine& args, const std::string& meshName,
                 const systole::solid::SolidFeSettings& settings) {
   using namespace systole;
-  if (settings.interfaceGroup.empty())
-    throw ConfigError(args.scene + ": participants." + args.participant +
-                      ".settings.interface: name the boundary group coupled to the fluid");
   solid::SolidFeCase problem(settings);
   auto& model = problem.model();
   auto& integrator = problem.integrator();
@@ -220,6 +224,7 @@ int main(int argc, char** argv) {
       systole::log::setTag(args.participant + ":" + std::to_string(systole::fem::worldRank()));
       auto settings = systole::solid::SolidFeSettings::fromScene(scene, args.participant);
       if (!args.output.empty()) settings.outputDir = args.output;
+      if (!args.standalone) requireInterface(args, settings);
       if (args.check) return 0;
       if (args.standalone) {
         systole::solid::SolidFeCase problem(settings);

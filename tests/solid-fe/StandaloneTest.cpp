@@ -1,6 +1,7 @@
 // The executable in standalone mode on configs/solid-csm1.yaml: exit code 0, a readable XDMF
 // file, and a watch-point CSV whose last row is the CSM1 tip displacement within 1 % of
 // Turek & Hron (2006) (ux = -7.187e-3, uy = -6.610e-2 m; the scene's 4 mm Tri6 mesh is 0.2 % off).
+// Command-line and scene errors exit 2; --check refuses what the coupled run would refuse.
 #include "../support/Csv.hpp"
 
 #include <catch2/catch.hpp>
@@ -33,4 +34,27 @@ TEST_CASE("systole-solid exits 2 with a usage line on a bad command line") {
   const int status = std::system(command.c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 2);
+}
+
+TEST_CASE("systole-solid --check refuses a coupled solid-fe without settings.interface, as the run does") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "systole-solid-no-interface";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path scene = dir / "scene.yaml";
+  std::ofstream(scene) << "participants:\n  Solid:\n    solver: systole-solid\n    model: solid-fe\n"
+                          "    mesh: Solid-Wall\n    settings:\n"
+                          "      mesh: {file: " SYSTOLE_SOURCE_DIR "/meshes/solid/turek-hron-csm.geo, order: 1}\n"
+                          "      material: {law: neo-hookean, young-modulus: 1.4e6, poisson: 0.4, density: 1000}\n"
+                          "      boundary: [{group: clamp, type: fixed}]\n";
+  for (const std::string mode : {" --check", ""}) {
+    const std::string log = (dir / "err.txt").string();
+    const std::string command = "timeout 60 " SYSTOLE_BIN_DIR "/systole-solid --scene " + scene.string() +
+                                " --participant Solid" + mode + " > /dev/null 2> " + log;
+    const int status = std::system(command.c_str());
+    INFO("mode '" << mode << "'");
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    std::ifstream in(log);
+    const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK_THAT(err, Catch::Contains("participants.Solid.settings.interface: name the boundary group"));
+  }
 }
