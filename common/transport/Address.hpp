@@ -3,13 +3,17 @@
 
 namespace systole::transport {
 
-/// A parsed "tcp://HOST:PORT". Throws systole::ConfigError naming the text when malformed.
+/// A parsed "tcp://HOST:PORT": HOST a name or IPv4 address (letters, digits, '.', '-') or an
+/// IPv6 address in brackets ("tcp://[::1]:7000"; `host` holds it without them), PORT 0..65535.
+/// The one parser of such addresses (scene, adapter, listener). Throws systole::ConfigError
+/// naming the text and what is wrong when malformed.
 struct TcpAddress {
   std::string host;
   unsigned short port = 0;
 
   static TcpAddress parse(const std::string& text);
-  std::string toString() const { return "tcp://" + host + ":" + std::to_string(port); }
+  /// Brackets an IPv6 host again, so that parse(toString()) gives the same address.
+  std::string toString() const;
 };
 
 /// A parsed "unix:PATH" (a Unix-domain socket on this host). Throws systole::ConfigError naming

@@ -253,7 +253,10 @@ SocketListener::~SocketListener() { stop(); }
 std::string SocketListener::address() const {
   if (!unixPath_.empty()) return UnixAddress{unixPath_}.toString();
   boost::system::error_code ec;
-  return "tcp://" + hostAndPort(acceptor_.local_endpoint(ec));
+  const generic::endpoint ep = acceptor_.local_endpoint(ec);
+  tcp::endpoint ip;
+  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  return TcpAddress{ip.address().to_string(), ip.port()}.toString(); // [::1] bracketed
 }
 
 void SocketListener::stop() {

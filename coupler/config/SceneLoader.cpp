@@ -2,6 +2,8 @@
 
 #include "SceneLoaderDetail.hpp"
 
+#include "common/transport/Address.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,28 +90,14 @@ void loadTime(const Settings& time, TimeSettings& out) {
   out.windows = static_cast<long>(whole);
 }
 
-// tcp://HOST:PORT; HOST a name, an IPv4 address or a bracketed IPv6 address; PORT 0..65535.
+// tcp://HOST:PORT as the transport parses it (transport::TcpAddress).
 bool isListenAddress(const std::string& text) {
-  const std::string prefix = "tcp://";
-  if (text.rfind(prefix, 0) != 0) return false;
-  const std::string rest = text.substr(prefix.size());
-  const auto colon = rest.rfind(':');
-  if (colon == std::string::npos) return false;
-  std::string host = rest.substr(0, colon);
-  const std::string port = rest.substr(colon + 1);
-  if (port.empty() || port.size() > 5 ||
-      !std::all_of(port.begin(), port.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
-      std::stol(port) > 65535) {
+  try {
+    transport::TcpAddress::parse(text);
+    return true;
+  } catch (const ConfigError&) {
     return false;
   }
-  const bool bracketed = host.size() >= 2 && host.front() == '[' && host.back() == ']';
-  if (bracketed) host = host.substr(1, host.size() - 2);
-  const std::string allowed = bracketed ? "0123456789abcdefABCDEF:." : "";
-  return !host.empty() && std::all_of(host.begin(), host.end(), [&](char c) {
-    if (bracketed) return allowed.find(c) != std::string::npos;
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-           c == '.' || c == '-';
-  });
 }
 
 // A host as the remote command takes it: a name, an address, user@name (no spaces, no quotes).

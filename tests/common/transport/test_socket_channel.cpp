@@ -225,3 +225,20 @@ TEST_CASE("unix: the socket file is removed when the listener stops; bad paths a
   CHECK_THROWS_WITH(connectSocket(io.context(), "unix:/nonexistent-dir/coupler.sock", inbox, {}, 0.3),
                     Catch::Contains("cannot reach the coupler at unix:/nonexistent-dir/coupler.sock"));
 }
+
+TEST_CASE("TcpAddress: names, IPv4 and bracketed IPv6 hosts; one message per malformed part") {
+  const auto v6 = TcpAddress::parse("tcp://[::1]:7000");
+  CHECK(v6.host == "::1");
+  CHECK(v6.port == 7000);
+  CHECK(v6.toString() == "tcp://[::1]:7000");
+  CHECK(TcpAddress::parse(v6.toString()).host == "::1");
+  CHECK(TcpAddress::parse("tcp://node-3.lab:0").host == "node-3.lab");
+  CHECK(TcpAddress::parse("tcp://10.0.0.2:65535").toString() == "tcp://10.0.0.2:65535");
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://ho st:1"), Catch::Contains("host 'ho st'"));
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://[zz::1]:1"), Catch::Contains("'zz::1' is not an IPv6 address"));
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://::1:1"), Catch::Contains("in brackets"));
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://host:http"), Catch::Contains("port 'http'"));
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://host:"), Catch::Contains("port ''"));
+  CHECK_THROWS_WITH(TcpAddress::parse("tcp://:1"), Catch::Contains("no host or port"));
+  CHECK_THROWS_WITH(TcpAddress::parse("udp://host:1"), Catch::Contains("unknown scheme"));
+}
