@@ -21,10 +21,15 @@ using tcp = asio::ip::tcp;
 using generic = asio::generic::stream_protocol;
 
 namespace {
-/// "HOST:PORT" of an IP endpoint held as a generic one.
-std::string hostAndPort(const generic::endpoint& ep) {
+/// The IP endpoint held as a generic one.
+tcp::endpoint ipEndpoint(const generic::endpoint& ep) {
   tcp::endpoint ip;
   std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  return ip;
+}
+/// "HOST:PORT" of an IP endpoint held as a generic one.
+std::string hostAndPort(const generic::endpoint& ep) {
+  const tcp::endpoint ip = ipEndpoint(ep);
   return ip.address().to_string() + ":" + std::to_string(ip.port());
 }
 /// "HOST:PORT" of a TCP peer; a Unix-domain peer is a process on this host.
@@ -253,9 +258,7 @@ SocketListener::~SocketListener() { stop(); }
 std::string SocketListener::address() const {
   if (!unixPath_.empty()) return UnixAddress{unixPath_}.toString();
   boost::system::error_code ec;
-  const generic::endpoint ep = acceptor_.local_endpoint(ec);
-  tcp::endpoint ip;
-  std::memcpy(ip.data(), ep.data(), std::min<std::size_t>(ep.size(), ip.capacity()));
+  const tcp::endpoint ip = ipEndpoint(acceptor_.local_endpoint(ec));
   return TcpAddress{ip.address().to_string(), ip.port()}.toString(); // [::1] bracketed
 }
 

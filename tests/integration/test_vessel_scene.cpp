@@ -59,9 +59,9 @@ TEST_CASE("navier-stokes on the vessel lumen: a pressure drop accelerates the co
           "as inviscid flow",
           "[integration][fluid]") {
   const std::string out = freshDir("vessel-lumen-rigid");
-  const double p0 = 1333.2, length = 0.05, density = 1000, end = 1e-3; // as the scene's below
+  const double p0 = 1333.2, length = 0.05, density = 1000, end = 1e-3; // length: the .geo's L
   std::ofstream(out + "/scene.yaml") << R"(scene: rigid-lumen
-time: {window: 1.0e-4, end: 1.0e-3}
+time: {window: 1.0e-4, end: )" << end << R"(}
 participants:
   Fluid:
     solver: systole-fluid
@@ -69,12 +69,12 @@ participants:
     mesh: Fluid-Wall
     settings:
       mesh: )" << source("meshes/fluid/vessel-lumen.geo") << R"(
-      density: 1000
+      density: )" << density << R"(
       viscosity: 0.003
       time-step: 1.0e-4
       element: p1p1
       boundaries:
-        inlet: {type: pressure-inlet, pressure: {type: table, times: [0, 1], values: [1333.2, 1333.2]}}
+        inlet: {type: pressure-inlet, pressure: {type: table, times: [0, 1], values: [)" << p0 << ", " << p0 << R"(]}}
         outlet: {type: traction-free}
         wall: {type: wall}
       output:
