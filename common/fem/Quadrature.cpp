@@ -1,5 +1,6 @@
 #include "common/fem/Quadrature.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -80,6 +81,44 @@ QuadratureRule duffyRule(int dim, int degree) {
   return rule;
 }
 
+// Appends every distinct permutation of the barycentric coordinates `lambda` (dim + 1 entries),
+// as the point (λ1..λdim), with weight `weight` × the reference measure `measure`.
+void addOrbit(QuadratureRule& rule, int dim, std::vector<double> lambda, double weight,
+              double measure) {
+  std::sort(lambda.begin(), lambda.end());
+  do {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    for (int k = 0; k < dim; ++k) point[k] = lambda[k + 1];
+    rule.points.push_back(point);
+    rule.weights.push_back(weight * measure);
+  } while (std::next_permutation(lambda.begin(), lambda.end()));
+}
+
+// Degree 5 on the triangle: Radon's 7 points (the centroid and two 3-point orbits).
+QuadratureRule triangleDegree5() {
+  QuadratureRule rule;
+  const double r = std::sqrt(15.0);
+  addOrbit(rule, 2, {1.0 / 3, 1.0 / 3, 1.0 / 3}, 9.0 / 40, 0.5);
+  const double a1 = (6 - r) / 21, a2 = (6 + r) / 21;
+  addOrbit(rule, 2, {a1, a1, 1 - 2 * a1}, (155 - r) / 1200, 0.5);
+  addOrbit(rule, 2, {a2, a2, 1 - 2 * a2}, (155 + r) / 1200, 0.5);
+  return rule;
+}
+
+// Degree 5 on the tetrahedron: Walkington's 14 points, two 4-point orbits (a, a, a, 1 − 3a) and
+// one 6-point orbit (b, b, ½ − b, ½ − b), all weights positive.
+QuadratureRule tetrahedronDegree5() {
+  QuadratureRule rule;
+  const double v = 1.0 / 6;
+  const double a1 = 0.3108859192633006097973457337634578;
+  const double a2 = 0.0927352503108912264023239137370306;
+  const double b = 0.0455037041256496494918805262793394;
+  addOrbit(rule, 3, {a1, a1, a1, 1 - 3 * a1}, 0.1126879257180158507991856523332863, v);
+  addOrbit(rule, 3, {a2, a2, a2, 1 - 3 * a2}, 0.0734930431163619495437102054863275, v);
+  addOrbit(rule, 3, {b, b, 0.5 - b, 0.5 - b}, 0.0425460207770814664380694281202574, v);
+  return rule;
+}
+
 QuadratureRule simplexRule(int dim, int degree) {
   QuadratureRule rule;
   if (degree <= 1) {
@@ -111,6 +150,7 @@ QuadratureRule simplexRule(int dim, int degree) {
     rule.weights = {1.0 / 24, 1.0 / 24, 1.0 / 24, 1.0 / 24};
     return rule;
   }
+  if (degree == 5) return dim == 2 ? triangleDegree5() : tetrahedronDegree5();
   return duffyRule(dim, degree);
 }
 

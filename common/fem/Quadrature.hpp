@@ -1,8 +1,12 @@
 #pragma once
 // Gauss quadrature on the reference cells of ReferenceElement (same coordinates). Lines,
 // quadrilaterals and hexahedra use tensor Gauss–Legendre rules; triangles and tetrahedra use
-// symmetric rules for degree ≤ 2 (triangles ≤ 4) and collapsed (Duffy) Gauss–Legendre products
-// above.
+// symmetric rules for degree ≤ 2 (triangles ≤ 4) and for degree 5 — what the Taylor–Hood kernel
+// needs (P2 test × P2 velocity × P1 gradient in the convective term): 7 points on the triangle
+// (Radon), 14 on the tetrahedron (Walkington), instead of the collapsed product's 16 and 125, as
+// assembly cost is proportional to the points — and collapsed (Duffy) Gauss–Legendre products
+// otherwise. Every rule is checked against the exact monomial integrals in
+// tests/fem/QuadratureTest.cpp.
 #include "common/fem/CellType.hpp"
 
 #include <Eigen/Dense>

@@ -1,7 +1,7 @@
 #include "fluid-solver/ns/TaylorHoodKernel.hpp"
 
+#include "common/fem/Quadrature.hpp"
 #include "fluid-solver/ns/VelocitySpace.hpp"
-#include "fluid-solver/ns/SimplexQuadrature.hpp"
 
 namespace systole::fluid::ns {
 
@@ -31,17 +31,18 @@ void p2Shape(int dim, const Eigen::VectorXd& lambda, Eigen::VectorXd& values,
 template <int Dim>
 TaylorHoodKernel<Dim>::TaylorHoodKernel() {
   // Degree 5 is exact for the convective term (P2 · P1-gradient · P2) on straight cells.
-  for (const auto& point : simplexQuadrature(Dim, 5)) {
+  const auto& rule = fem::quadratureRule(Dim == 2 ? fem::Shape::Triangle : fem::Shape::Tetrahedron, 5);
+  for (int q = 0; q < rule.size(); ++q) {
     Eigen::VectorXd lambda(Dim + 1);
     lambda[0] = 1.0;
     for (int k = 0; k < Dim; ++k) {
-      lambda[k + 1] = point.barycentric[k];
-      lambda[0] -= point.barycentric[k];
+      lambda[k + 1] = rule.points[q][k];
+      lambda[0] -= rule.points[q][k];
     }
     Eigen::VectorXd values;
     Eigen::MatrixXd byLambda;
     p2Shape(Dim, lambda, values, &byLambda);
-    points_.push_back({point.weight, values, lambda, byLambda});
+    points_.push_back({rule.weights[q], values, lambda, byLambda});
   }
 }
 

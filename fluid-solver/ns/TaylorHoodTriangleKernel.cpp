@@ -1,6 +1,6 @@
 #include "fluid-solver/ns/TaylorHoodTriangleKernel.hpp"
 
-#include "fluid-solver/ns/SimplexQuadrature.hpp"
+#include "common/fem/Quadrature.hpp"
 #include "fluid-solver/ns/TaylorHoodKernel.hpp"
 
 namespace systole::fluid::ns {
@@ -17,12 +17,13 @@ TaylorHoodTriangleKernel::TaylorHoodTriangleKernel() {
   weightedMass_.setZero();
   Eigen::VectorXd N;
   Eigen::MatrixXd D;
-  for (const auto& point : simplexQuadrature(2, 5)) {
+  const auto& rule = fem::quadratureRule(fem::Shape::Triangle, 5);
+  for (int q = 0; q < rule.size(); ++q) {
+    const Eigen::Vector3d& xi = rule.points[q];
     Eigen::VectorXd lambda(3);
-    lambda << 1.0 - point.barycentric[0] - point.barycentric[1], point.barycentric[0],
-        point.barycentric[1];
+    lambda << 1.0 - xi[0] - xi[1], xi[0], xi[1];
     p2Shape(2, lambda, N, &D);
-    const double w = point.weight;
+    const double w = rule.weights[q];
     for (int a = 0; a < 6; ++a) {
       for (int b = 0; b < 6; ++b) {
         const int ab = a + 6 * b;

@@ -1,7 +1,6 @@
 // Shape functions checked against gmsh's own basis (node order and values must agree, since the
-// meshes come from gmsh) and against the partition of unity; quadrature checked on monomials.
+// meshes come from gmsh) and against the partition of unity.
 #include "common/fem/GmshMesh.hpp"
-#include "common/fem/Quadrature.hpp"
 #include "common/fem/ReferenceElement.hpp"
 
 #include <catch2/catch.hpp>
@@ -78,39 +77,6 @@ TEST_CASE("shape functions are nodal: N_a(x_b) = delta_ab") {
     for (int b = 0; b < ref.nodeCount(); ++b) {
       ref.evaluate(ref.node(b).data(), N, dN);
       for (int a = 0; a < ref.nodeCount(); ++a) CHECK(N[a] == Approx(a == b ? 1.0 : 0.0).margin(1e-14));
-    }
-  }
-}
-
-TEST_CASE("quadrature integrates monomials up to its degree exactly") {
-  // Exact integrals of x^i y^j z^k: on [-1,1]^d the product of 2/(p+1) for even p (0 for odd);
-  // on the unit simplex i! j! k! / (i+j+k+d)!.
-  auto factorial = [](int n) { double f = 1; for (int i = 2; i <= n; ++i) f *= i; return f; };
-  for (Shape shape : {Shape::Line, Shape::Quadrilateral, Shape::Hexahedron, Shape::Triangle,
-                      Shape::Tetrahedron}) {
-    const int dim = shape == Shape::Line ? 1 : (shape == Shape::Quadrilateral || shape == Shape::Triangle ? 2 : 3);
-    const bool simplex = shape == Shape::Triangle || shape == Shape::Tetrahedron;
-    for (int degree = 1; degree <= 6; ++degree) {
-      const auto& rule = quadratureRule(shape, degree);
-      for (int i = 0; i <= degree; ++i)
-        for (int j = 0; j <= (dim > 1 ? degree - i : 0); ++j)
-          for (int k = 0; k <= (dim > 2 ? degree - i - j : 0); ++k) {
-            double exact;
-            if (simplex) {
-              exact = factorial(i) * factorial(j) * factorial(k) / factorial(i + j + k + dim);
-            } else {
-              auto one = [](int p) { return p % 2 ? 0.0 : 2.0 / (p + 1); };
-              exact = one(i) * (dim > 1 ? one(j) : 1.0) * (dim > 2 ? one(k) : 1.0);
-            }
-            double sum = 0;
-            for (int q = 0; q < rule.size(); ++q) {
-              const auto& p = rule.points[q];
-              sum += rule.weights[q] * std::pow(p[0], i) * std::pow(p[1], j) * std::pow(p[2], k);
-            }
-            INFO("shape " << static_cast<int>(shape) << " degree " << degree << " monomial " << i
-                          << j << k);
-            CHECK(sum == Approx(exact).margin(1e-14));
-          }
     }
   }
 }
