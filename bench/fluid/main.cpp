@@ -30,6 +30,7 @@
 #include "OpenFoamCase.hpp"
 
 #include "common/Error.hpp"
+#include "common/fem/GmshSession.hpp"
 #include "fluid-solver/ns/NavierStokesSolver.hpp"
 
 #include <gmsh.h>
@@ -83,8 +84,7 @@ struct Discretization {
 
 // Pipe R = 0.5, L = 2 along z; writes `msh` (format 2.2 for gmshToFoam) and returns the mesh.
 FluidMesh pipeMesh(double size, const std::string& msh) {
-  gmsh::initialize();
-  gmsh::option::setNumber("General.Terminal", 0);
+  fem::restartGmsh(); // default options: each size meshes alone
   gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, 2.0, 0.5);
   gmsh::model::occ::synchronize();
   gmsh::vectorpair faces;
@@ -101,9 +101,7 @@ FluidMesh pipeMesh(double size, const std::string& msh) {
   gmsh::model::mesh::generate(3);
   gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
   gmsh::write(msh);
-  FluidMesh mesh = fromGmshModel("bench pipe");
-  gmsh::finalize();
-  return mesh;
+  return fromGmshModel("bench pipe");
 }
 
 // CPU time of this process (all threads) [s]: what pimpleFoam's "ExecutionTime" reports for
@@ -223,9 +221,7 @@ LinearSolverKind linearKind(const std::string& name) {
   return LinearSolverKind::FieldSplit;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::string csv = "out/bench/fluid.csv";
   std::string linear = "fieldsplit", linearP1 = "ilu";
   std::string only;         // one element's rows only
@@ -233,93 +229,127 @@ int main(int argc, char** argv) {
   std::vector<double> sizes{0.2, 0.12}; // pipe mesh sizes (R = 0.5): ~1 100 and ~4 700 tets
   bool oursOnly = false;
   std::string petscOptions; // appended to our solver's defaults (e.g. to try preconditioners)
+};
+
+// False (after a message on stderr) for an unknown argument or a value out of range.
+bool parseArguments(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--csv" && i + 1 < argc) csv = argv[++i];
-    else if (arg == "--petsc" && i + 1 < argc) petscOptions = argv[++i];
-    else if (arg == "--linear" && i + 1 < argc) linear = argv[++i];
-    else if (arg == "--linear-p1" && i + 1 < argc) linearP1 = argv[++i];
-    else if (arg == "--element" && i + 1 < argc) only = argv[++i];
-    else if (arg == "--steps" && i + 1 < argc) steps = std::max(2, std::atoi(argv[++i]));
-    else if (arg == "--ours-only") oursOnly = true;
+    if (arg == "--csv" && i + 1 < argc) o.csv = argv[++i];
+    else if (arg == "--petsc" && i + 1 < argc) o.petscOptions = argv[++i];
+    else if (arg == "--linear" && i + 1 < argc) o.linear = argv[++i];
+    else if (arg == "--linear-p1" && i + 1 < argc) o.linearP1 = argv[++i];
+    else if (arg == "--element" && i + 1 < argc) o.only = argv[++i];
+    else if (arg == "--steps" && i + 1 < argc) o.steps = std::max(2, std::atoi(argv[++i]));
+    else if (arg == "--ours-only") o.oursOnly = true;
     else if (arg == "--sizes" && i + 1 < argc) {
-      sizes.clear();
+      o.sizes.clear();
       std::stringstream list(argv[++i]);
-      for (std::string item; std::getline(list, item, ',');) sizes.push_back(std::atof(item.c_str()));
+      for (std::string item; std::getline(list, item, ',');) o.sizes.push_back(std::atof(item.c_str()));
     }
     else {
       std::fprintf(stderr, "systole-bench-fluid: unknown argument '%s' (--csv F, --linear "
                            "fieldsplit|direct, --linear-p1 ilu|fieldsplit|direct, --element "
                            "p1p1|taylor-hood, --steps N, --sizes H1,H2,..., --ours-only, --petsc OPTIONS)\n",
                    arg.c_str());
-      return 2;
+      return false;
     }
   }
-  if ((linear != "fieldsplit" && linear != "direct") ||
-      (linearP1 != "ilu" && linearP1 != "fieldsplit" && linearP1 != "direct") ||
-      (!only.empty() && only != "p1p1" && only != "taylor-hood") || sizes.empty() ||
-      std::any_of(sizes.begin(), sizes.end(), [](double h) { return !(h > 0.01 && h < 1.0); })) {
+  if ((o.linear != "fieldsplit" && o.linear != "direct") ||
+      (o.linearP1 != "ilu" && o.linearP1 != "fieldsplit" && o.linearP1 != "direct") ||
+      (!o.only.empty() && o.only != "p1p1" && o.only != "taylor-hood") || o.sizes.empty() ||
+      std::any_of(o.sizes.begin(), o.sizes.end(), [](double h) { return !(h > 0.01 && h < 1.0); })) {
     std::fprintf(stderr, "systole-bench-fluid: --linear must be fieldsplit or direct, --linear-p1 "
                          "ilu, fieldsplit or direct, --element p1p1 or taylor-hood, --sizes between 0.01 and 1\n");
-    return 2;
+    return false;
   }
+  return true;
+}
+
+void requireOpenFoam() {
+  if (std::system("command -v pimpleFoam > /dev/null 2>&1") == 0) return;
+  std::cout << "installing the Debian package openfoam (pimpleFoam) ...\n";
+  if (std::system("DEBIAN_FRONTEND=noninteractive apt-get install -y openfoam > /dev/null") != 0)
+    throw Error("could not install openfoam: run `apt-get install openfoam` as root");
+}
+
+// One pipe mesh per size, each with pimpleFoam's figures unless `oursOnly`.
+std::vector<PipeMesh> pipeMeshes(const Options& o, const PipeCase& pipe) {
+  const std::string root = std::filesystem::path(o.csv).parent_path().string() + "/fluid";
+  std::vector<PipeMesh> meshes;
+  for (const double size : o.sizes) {
+    std::ostringstream label;
+    label << "pipe-h" << size;
+    const std::string name = label.str(), dir = root + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    meshes.push_back({name, pipeMesh(size, dir + "/pipe.msh")});
+    if (!o.oursOnly) runOpenFoam(meshes.back(), pipe, dir);
+  }
+  return meshes;
+}
+
+std::vector<Result> runAll(const Options& o, const std::vector<PipeMesh>& meshes, const PipeCase& pipe) {
+  // Smallest system first (see the memory note at the top).
+  const std::vector<Discretization> methods{
+      {"-p1p1", FlowElement::StabilizedP1, Linearization::SemiImplicit, linearKind(o.linearP1)},
+      {"", FlowElement::TaylorHood, Linearization::Newton, linearKind(o.linear)}};
+  std::vector<Result> results;
+  for (const auto& method : methods)
+    if (o.only.empty() || (o.only == "p1p1") == (method.element == FlowElement::StabilizedP1))
+      for (const auto& mesh : meshes) results.push_back(runOurs(mesh, method, pipe, o.petscOptions));
+  return results;
+}
+
+void writeTable(const std::string& csv, const std::vector<Result>& results) {
+  std::ofstream out(csv);
+  out << "case,ours_s,peer_s,ratio,ours_mib,peer_mib\n";
+  std::printf("%-16s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
+              "ours s/step", "peer s/step", "ratio", "ours MiB", "peer MiB");
+  for (const auto& r : results) {
+    out << r.name << "," << r.oursSeconds << "," << r.peerSeconds << ","
+        << r.oursSeconds / r.peerSeconds << "," << r.oursMib << "," << r.peerMib << "\n";
+    char memory[32];
+    std::snprintf(memory, sizeof memory, "%s%.1f", r.memoryBound ? "<=" : "", r.oursMib);
+    std::printf("%-16s %8d %10d %12.4f %12.4f %8.2f %10s %10.1f\n", r.name.c_str(), r.cells,
+                r.unknowns, r.oursSeconds, r.peerSeconds, r.oursSeconds / r.peerSeconds, memory,
+                r.peerMib);
+  }
+}
+
+// Our iterations, and where our step's wall time goes (per step, ms): assembly, matrix to PETSc,
+// preconditioner setup, Krylov iterations, the rest of the step.
+void printBreakdown(const std::vector<Result>& results, int steps) {
+  for (const auto& r : results)
+    std::printf("%s: ours %.2f nonlinear iterations and %.1f Krylov iterations per step (%d in "
+                "the first)\n",
+                r.name.c_str(), double(r.nonlinear) / (steps - 1),
+                double(r.krylov) / (steps - 1), r.firstKrylov);
+  for (const auto& r : results) {
+    const double n = steps - 1, ms = 1000.0 / n;
+    std::printf("%s: per step %.1f ms wall = assembly %.1f + matrix %.1f + preconditioner %.1f "
+                "+ krylov %.1f + other %.1f\n",
+                r.name.c_str(), r.wall * ms, r.assembly * ms, r.matrix * ms,
+                r.preconditioner * ms, r.solve * ms,
+                (r.wall - r.assembly - r.matrix - r.preconditioner - r.solve) * ms);
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (!parseArguments(argc, argv, options)) return 2;
   try {
-    if (std::system("command -v pimpleFoam > /dev/null 2>&1") != 0) {
-      std::cout << "installing the Debian package openfoam (pimpleFoam) ...\n";
-      if (std::system("DEBIAN_FRONTEND=noninteractive apt-get install -y openfoam > /dev/null") != 0)
-        throw Error("could not install openfoam: run `apt-get install openfoam` as root");
-    }
-    const std::string root = std::filesystem::path(csv).parent_path().string() + "/fluid";
+    requireOpenFoam();
     PipeCase pipe;
     pipe.tolerance = 1e-6;
-    pipe.steps = steps;
-    std::vector<PipeMesh> meshes;
-    for (const double size : sizes) {
-      std::ostringstream label;
-      label << "pipe-h" << size;
-      const std::string name = label.str(), dir = root + "/" + name;
-      std::filesystem::remove_all(dir);
-      std::filesystem::create_directories(dir);
-      meshes.push_back({name, pipeMesh(size, dir + "/pipe.msh")});
-      if (!oursOnly) runOpenFoam(meshes.back(), pipe, dir);
-    }
-    // Smallest system first (see the memory note at the top).
-    const std::vector<Discretization> methods{
-        {"-p1p1", FlowElement::StabilizedP1, Linearization::SemiImplicit, linearKind(linearP1)},
-        {"", FlowElement::TaylorHood, Linearization::Newton, linearKind(linear)}};
-    std::vector<Result> results;
-    for (const auto& method : methods)
-      if (only.empty() || (only == "p1p1") == (method.element == FlowElement::StabilizedP1))
-        for (const auto& mesh : meshes) results.push_back(runOurs(mesh, method, pipe, petscOptions));
-    std::ofstream out(csv);
-    out << "case,ours_s,peer_s,ratio,ours_mib,peer_mib\n";
-    std::printf("%-16s %8s %10s %12s %12s %8s %10s %10s\n", "case", "tets", "unknowns",
-                "ours s/step", "peer s/step", "ratio", "ours MiB", "peer MiB");
-    for (const auto& r : results) {
-      out << r.name << "," << r.oursSeconds << "," << r.peerSeconds << ","
-          << r.oursSeconds / r.peerSeconds << "," << r.oursMib << "," << r.peerMib << "\n";
-      char memory[32];
-      std::snprintf(memory, sizeof memory, "%s%.1f", r.memoryBound ? "<=" : "", r.oursMib);
-      std::printf("%-16s %8d %10d %12.4f %12.4f %8.2f %10s %10.1f\n", r.name.c_str(), r.cells,
-                  r.unknowns, r.oursSeconds, r.peerSeconds, r.oursSeconds / r.peerSeconds, memory,
-                  r.peerMib);
-    }
-    for (const auto& r : results)
-      std::printf("%s: ours %.2f nonlinear iterations and %.1f Krylov iterations per step (%d in "
-                  "the first)\n",
-                  r.name.c_str(), double(r.nonlinear) / (pipe.steps - 1),
-                  double(r.krylov) / (pipe.steps - 1), r.firstKrylov);
-    // Where our step's wall time goes (per step, ms): assembly, matrix to PETSc, preconditioner
-    // setup, Krylov iterations, the rest of the step.
-    for (const auto& r : results) {
-      const double n = pipe.steps - 1, ms = 1000.0 / n;
-      std::printf("%s: per step %.1f ms wall = assembly %.1f + matrix %.1f + preconditioner %.1f "
-                  "+ krylov %.1f + other %.1f\n",
-                  r.name.c_str(), r.wall * ms, r.assembly * ms, r.matrix * ms,
-                  r.preconditioner * ms, r.solve * ms,
-                  (r.wall - r.assembly - r.matrix - r.preconditioner - r.solve) * ms);
-    }
-    std::printf("wrote %s\n", csv.c_str());
+    pipe.steps = options.steps;
+    const std::vector<PipeMesh> meshes = pipeMeshes(options, pipe);
+    const std::vector<Result> results = runAll(options, meshes, pipe);
+    writeTable(options.csv, results);
+    printBreakdown(results, pipe.steps);
+    std::printf("wrote %s\n", options.csv.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "systole-bench-fluid: %s\n", e.what());

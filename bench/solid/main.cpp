@@ -12,8 +12,8 @@
 // case,ours_s,peer_s,ratio,ours_mib,peer_mib (one row per solid-fe linear solver; peer = ccx).
 #include "bench/solid/ChildProcess.hpp"
 #include "bench/solid/TubeMesh.hpp"
+#include "common/fem/GmshSession.hpp"
 
-#include <gmsh.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -148,67 +148,78 @@ int parseInt(int argc, char** argv, int& i) {
   return std::stoi(argv[++i]);
 }
 
+// Fills the case and the options from the command line; throws std::invalid_argument.
+void parseArguments(int argc, char** argv, TubeCase& c, std::string& csvPath,
+                    std::vector<LinearSolverChoice>& solvers) {
+  std::string solverList = "cholmod,umfpack,hypre,mumps,cholmod-tol1e-4";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--csv" && i + 1 < argc) csvPath = argv[++i];
+    else if (arg == "--radial") c.radialCells = parseInt(argc, argv, i);
+    else if (arg == "--hoop") c.hoopCells = parseInt(argc, argv, i);
+    else if (arg == "--axial") c.axialCells = parseInt(argc, argv, i);
+    else if (arg == "--solvers" && i + 1 < argc) solverList = argv[++i];
+    else throw std::invalid_argument("unknown argument '" + arg +
+                                     "'; usage: systole-bench-solid [--csv PATH] [--radial N] "
+                                     "[--hoop N] [--axial N] [--solvers cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4]");
+  }
+  for (const auto& s : allSolvers)
+    if (("," + solverList + ",").find("," + s.name + ",") != std::string::npos) solvers.push_back(s);
+  if (solvers.empty()) throw std::invalid_argument("--solvers: choose from cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4");
+}
+
+void printRow(const Run& r, const Run& peer, double lame) {
+  std::printf("%-26s %6d %9.2f %9.2f %10.3f %9.1f %14.7e %+9.3f%% %+10.2e\n", r.name.c_str(),
+              r.iterations, r.child.seconds, r.child.cpuSeconds, r.child.seconds / std::max(1, r.iterations),
+              r.child.peakMiB, r.radial, 100 * (r.radial / lame - 1), r.radial / peer.radial - 1);
+  std::fflush(stdout);
+}
+
+// CalculiX, then solid-fe with each linear solver; rows are printed and the CSV written as each
+// run ends: a long run leaves partial results.
+void runAll(const TubeCase& c, const std::vector<LinearSolverChoice>& solvers, const fs::path& dir,
+            const fs::path& exe, const systole::bench::TubeFiles& files, const std::string& csvPath) {
+  const int dofs = 3 * files.nodes;
+  std::ofstream csv(csvPath);
+  if (!csv) throw std::runtime_error(csvPath + ": cannot create");
+  csv << "case,ours_s,peer_s,ratio,ours_mib,peer_mib" << std::endl;
+  const double lame = c.lameInnerDisplacement();
+  std::printf("Lame (linear, plane strain) u_r(a) = %.7e m\n", lame);
+  std::printf("\n%-26s %6s %9s %9s %10s %9s %14s %10s %10s\n", "code", "iters", "total_s", "cpu_s",
+              "s/iter", "peak_MiB", "u_r(a) [m]", "vs Lame", "vs ccx");
+  std::fflush(stdout);
+  const Run peer = runCalculix(dir, files.watchNode);
+  printRow(peer, peer, lame);
+  for (const auto& s : solvers) {
+    const Run r = runOurs(c, s, dir, exe);
+    printRow(r, peer, lame);
+    csv << "tube-hex8-" << dofs << "dof-" << s.name << "," << r.child.seconds << "," << peer.child.seconds
+        << "," << r.child.seconds / peer.child.seconds << "," << r.child.peakMiB << "," << peer.child.peakMiB
+        << std::endl;
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   try {
     TubeCase c;
-    std::string csvPath = "out/bench/solid.csv", solverList = "cholmod,umfpack,hypre,mumps,cholmod-tol1e-4";
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "--csv" && i + 1 < argc) csvPath = argv[++i];
-      else if (arg == "--radial") c.radialCells = parseInt(argc, argv, i);
-      else if (arg == "--hoop") c.hoopCells = parseInt(argc, argv, i);
-      else if (arg == "--axial") c.axialCells = parseInt(argc, argv, i);
-      else if (arg == "--solvers" && i + 1 < argc) solverList = argv[++i];
-      else throw std::invalid_argument("unknown argument '" + arg +
-                                       "'; usage: systole-bench-solid [--csv PATH] [--radial N] "
-                                       "[--hoop N] [--axial N] [--solvers cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4]");
-    }
+    std::string csvPath = "out/bench/solid.csv";
     std::vector<LinearSolverChoice> solvers;
-    for (const auto& s : allSolvers)
-      if (("," + solverList + ",").find("," + s.name + ",") != std::string::npos) solvers.push_back(s);
-    if (solvers.empty()) throw std::invalid_argument("--solvers: choose from cholmod,umfpack,mumps-full,cholmod-noload,hypre,mumps,cholmod-tol1e-4");
+    parseArguments(argc, argv, c, csvPath, solvers);
     ensureCalculix();
     const fs::path exe = fs::canonical("/proc/self/exe").parent_path() / "systole-solid";
     if (!fs::exists(exe)) throw std::runtime_error(exe.string() + " missing: build target systole-solid");
     const fs::path dir = fs::absolute(fs::path(csvPath).parent_path() / "solid-work");
     fs::create_directories(dir);
 
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
+    systole::fem::ensureGmsh();
     const auto files = systole::bench::writeTubeMeshes(c, (dir / "tube.msh").string(), (dir / "tube.inp").string());
-    gmsh::finalize();
-    const int dofs = 3 * files.nodes;
     std::printf("solid benchmark: quarter tube a=%g b=%g L=%g, %d Hex8 cells, %d nodes, %d DOF; "
                 "p=%g, %d fixed load increments, NLGEOM, one thread each\n",
-                c.innerRadius, c.outerRadius, c.length, files.cells, files.nodes, dofs, c.pressure,
-                c.loadSteps);
-
-    // Rows are printed and the CSV written as each run ends: a long run leaves partial results.
-    std::ofstream csv(csvPath);
-    if (!csv) throw std::runtime_error(csvPath + ": cannot create");
-    csv << "case,ours_s,peer_s,ratio,ours_mib,peer_mib" << std::endl;
-    const double lame = c.lameInnerDisplacement();
-    std::printf("Lame (linear, plane strain) u_r(a) = %.7e m\n", lame);
-    std::printf("\n%-26s %6s %9s %9s %10s %9s %14s %10s %10s\n", "code", "iters", "total_s", "cpu_s",
-                "s/iter", "peak_MiB", "u_r(a) [m]", "vs Lame", "vs ccx");
-    std::fflush(stdout);
-    const Run peer = runCalculix(dir, files.watchNode);
-    auto row = [&](const Run& r) {
-      std::printf("%-26s %6d %9.2f %9.2f %10.3f %9.1f %14.7e %+9.3f%% %+10.2e\n", r.name.c_str(),
-                  r.iterations, r.child.seconds, r.child.cpuSeconds, r.child.seconds / std::max(1, r.iterations),
-                  r.child.peakMiB, r.radial, 100 * (r.radial / lame - 1), r.radial / peer.radial - 1);
-      std::fflush(stdout);
-    };
-    row(peer);
-    for (const auto& s : solvers) {
-      const Run r = runOurs(c, s, dir, exe);
-      row(r);
-      csv << "tube-hex8-" << dofs << "dof-" << s.name << "," << r.child.seconds << "," << peer.child.seconds
-          << "," << r.child.seconds / peer.child.seconds << "," << r.child.peakMiB << "," << peer.child.peakMiB
-          << std::endl;
-    }
+                c.innerRadius, c.outerRadius, c.length, files.cells, files.nodes, 3 * files.nodes,
+                c.pressure, c.loadSteps);
+    runAll(c, solvers, dir, exe, files, csvPath);
     std::printf("\ns/iter = wall time / Newton iterations (setup included); ratio = solid-fe / CalculiX wall time; CSV: %s; inputs and logs: %s\n", csvPath.c_str(),
                 dir.c_str());
     return 0;

@@ -6,21 +6,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
-#include <mutex>
 #include <sstream>
 #include <unordered_map>
 
 namespace systole::fem {
 namespace {
-
-struct GmshLifetime {
-  GmshLifetime() {
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshLifetime() { gmsh::finalize(); }
-};
 
 using NodeIndex = std::unordered_map<std::size_t, int>;
 
@@ -59,84 +49,39 @@ void collectElements(int dim, int tag, const NodeIndex& index, const std::string
   }
 }
 
-} // namespace
-
-void ensureGmsh() {
-  static std::once_flag once;
-  static std::unique_ptr<GmshLifetime> lifetime;
-  std::call_once(once, [] { lifetime = std::make_unique<GmshLifetime>(); });
-}
-
-Mesh readGmshMesh(const std::string& path) {
-  ensureGmsh();
-  if (!std::filesystem::is_regular_file(path))
-    throw ConfigError(path + ": mesh file not found (give a gmsh .msh file, format 4)");
-  gmsh::clear();
-  try {
-    gmsh::open(path);
-  } catch (const std::string& what) { // gmsh 4.8 throws std::string
-    gmsh::clear();
-    throw ConfigError(path + ": gmsh cannot read it: " + what);
-  } catch (const std::exception& e) {
-    gmsh::clear();
-    throw ConfigError(path + ": gmsh cannot read it: " + e.what());
-  }
-  Mesh mesh = meshFromGmshModel(path);
-  gmsh::clear();
-  return mesh;
-}
-
-Mesh generateGmshMesh(const std::string& path, int order, double sizeMax, bool recombine) {
-  ensureGmsh();
-  if (!std::filesystem::is_regular_file(path))
-    throw ConfigError(path + ": geometry file not found");
-  gmsh::clear();
-  try {
-    gmsh::open(path);
-    if (sizeMax > 0) gmsh::option::setNumber("Mesh.MeshSizeMax", sizeMax);
-    gmsh::option::setNumber("Mesh.RecombineAll", recombine ? 1 : 0);
-    gmsh::model::mesh::generate(3); // meshes up to the highest dimension present
-    gmsh::model::mesh::setOrder(order);
-  } catch (const std::string& what) { // gmsh 4.8 throws std::string; it needs a restart then
-    gmsh::clear();
-    throw ConfigError(path + ": gmsh failed to mesh it: " + what);
-  }
-  Mesh mesh = meshFromGmshModel(path);
-  gmsh::clear();
-  return mesh;
-}
-
-Mesh meshFromGmshModel(const std::string& source) {
-  ensureGmsh();
-  Mesh mesh;
-  mesh.source = source;
+// Node coordinates ordered by tag, so that a mesh read twice numbers its nodes the same way;
+// returns each tag's index.
+NodeIndex readNodes(Mesh& mesh) {
+  std::vector<std::size_t> tags;
   std::vector<double> coordinates, parametric;
-  gmsh::model::mesh::getNodes(mesh.nodeTags, coordinates, parametric, -1, -1, false, false);
-  // Order nodes by tag so a mesh read twice numbers its nodes the same way.
-  std::vector<int> order(mesh.nodeTags.size());
+  gmsh::model::mesh::getNodes(tags, coordinates, parametric, -1, -1, false, false);
+  std::vector<int> order(tags.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return mesh.nodeTags[a] < mesh.nodeTags[b]; });
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return tags[a] < tags[b]; });
   NodeIndex index;
-  std::vector<std::size_t> sortedTags(order.size());
+  mesh.nodeTags.resize(order.size());
   mesh.coordinates.resize(3 * order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
-    sortedTags[i] = mesh.nodeTags[order[i]];
+    mesh.nodeTags[i] = tags[order[i]];
     for (int k = 0; k < 3; ++k) mesh.coordinates[3 * i + k] = coordinates[3 * order[i] + k];
-    index[sortedTags[i]] = static_cast<int>(i);
+    index[mesh.nodeTags[i]] = static_cast<int>(i);
   }
-  mesh.nodeTags = std::move(sortedTags);
+  return index;
+}
 
-  for (int dim = 3; dim >= 1 && mesh.dimension == 0; --dim) {
+// The largest dimension that has elements (0 when none).
+int elementDimension() {
+  for (int dim = 3; dim >= 1; --dim) {
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> tags, nodes;
     gmsh::model::mesh::getElements(types, tags, nodes, dim, -1);
-    if (!types.empty()) mesh.dimension = dim;
+    if (!types.empty()) return dim;
   }
-  if (mesh.dimension < 2)
-    throw DataError(source + ": the mesh has no 2D or 3D elements (was it meshed?)");
-  collectElements(mesh.dimension, -1, index, source, mesh.cells);
+  return 0;
+}
 
+std::vector<PhysicalGroup> readGroups(const NodeIndex& index, const std::string& source) {
+  std::vector<PhysicalGroup> result;
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups);
   for (auto [dim, tag] : groups) {
@@ -148,42 +93,94 @@ Mesh meshFromGmshModel(const std::string& source) {
     std::vector<int> entities;
     gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
     for (int entity : entities) collectElements(dim, entity, index, source, group.blocks);
-    mesh.groups.push_back(std::move(group));
+    result.push_back(std::move(group));
   }
+  return result;
+}
 
-  // Nodes used by no cell of the mesh dimension (e.g. geometry points of an unmeshed curve)
-  // would make singular systems: drop them and renumber.
+// Nodes used by no cell of the mesh dimension (e.g. geometry points of an unmeshed curve) would
+// make singular systems: drops them and renumbers cells and groups.
+void dropUnusedNodes(Mesh& mesh) {
   std::vector<int> newIndex(mesh.nodeCount(), -1);
   for (const auto& block : mesh.cells)
     for (int node : block.nodes) newIndex[node] = 0;
   int count = 0;
   for (int& n : newIndex)
     if (n == 0) n = count++;
-  if (count < mesh.nodeCount()) {
-    std::vector<double> x(3 * count);
-    std::vector<std::size_t> t(count);
-    for (int n = 0; n < mesh.nodeCount(); ++n) {
-      if (newIndex[n] < 0) continue;
-      t[newIndex[n]] = mesh.nodeTags[n];
-      for (int k = 0; k < 3; ++k) x[3 * newIndex[n] + k] = mesh.coordinates[3 * n + k];
-    }
-    auto renumber = [&](std::vector<CellBlock>& blocks, const std::string& where) {
-      for (auto& block : blocks) {
-        for (int& node : block.nodes) {
-          if (newIndex[node] < 0)
-            throw DataError(source + ": group '" + where + "' uses node " +
-                            std::to_string(mesh.nodeTags[node]) +
-                            ", which belongs to no " + std::to_string(mesh.dimension) +
-                            "D element");
-          node = newIndex[node];
-        }
-      }
-    };
-    renumber(mesh.cells, "(cells)");
-    for (auto& group : mesh.groups) renumber(group.blocks, group.name);
-    mesh.coordinates = std::move(x);
-    mesh.nodeTags = std::move(t);
+  if (count == mesh.nodeCount()) return;
+  std::vector<double> x(3 * count);
+  std::vector<std::size_t> t(count);
+  for (int n = 0; n < mesh.nodeCount(); ++n) {
+    if (newIndex[n] < 0) continue;
+    t[newIndex[n]] = mesh.nodeTags[n];
+    for (int k = 0; k < 3; ++k) x[3 * newIndex[n] + k] = mesh.coordinates[3 * n + k];
   }
+  auto renumber = [&](std::vector<CellBlock>& blocks, const std::string& where) {
+    for (auto& block : blocks) {
+      for (int& node : block.nodes) {
+        if (newIndex[node] < 0)
+          throw DataError(mesh.source + ": group '" + where + "' uses node " +
+                          std::to_string(mesh.nodeTags[node]) + ", which belongs to no " +
+                          std::to_string(mesh.dimension) + "D element");
+        node = newIndex[node];
+      }
+    }
+  };
+  renumber(mesh.cells, "(cells)");
+  for (auto& group : mesh.groups) renumber(group.blocks, group.name);
+  mesh.coordinates = std::move(x);
+  mesh.nodeTags = std::move(t);
+}
+
+bool isGeometryFile(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".geo") == 0;
+}
+
+} // namespace
+
+Mesh readGmshMesh(const std::string& path) {
+  ensureGmsh();
+  if (!std::filesystem::is_regular_file(path))
+    throw ConfigError(path + ": mesh file not found (give a gmsh .msh file, format 4)");
+  gmsh::clear();
+  runGmsh(path + ": gmsh cannot read it", [&] {
+    gmsh::open(path);
+    // A .geo file is geometry only: mesh it with its own size settings.
+    if (isGeometryFile(path)) gmsh::model::mesh::generate(gmsh::model::getDimension());
+  });
+  Mesh mesh = meshFromGmshModel(path);
+  gmsh::clear();
+  return mesh;
+}
+
+Mesh generateGmshMesh(const std::string& path, int order, double sizeMax, bool recombine) {
+  ensureGmsh();
+  if (!std::filesystem::is_regular_file(path))
+    throw ConfigError(path + ": geometry file not found");
+  gmsh::clear();
+  runGmsh(path + ": gmsh failed to mesh it", [&] {
+    gmsh::open(path);
+    if (sizeMax > 0) gmsh::option::setNumber("Mesh.MeshSizeMax", sizeMax);
+    gmsh::option::setNumber("Mesh.RecombineAll", recombine ? 1 : 0);
+    gmsh::model::mesh::generate(3); // meshes up to the highest dimension present
+    gmsh::model::mesh::setOrder(order);
+  });
+  Mesh mesh = meshFromGmshModel(path);
+  gmsh::clear();
+  return mesh;
+}
+
+Mesh meshFromGmshModel(const std::string& source) {
+  ensureGmsh();
+  Mesh mesh;
+  mesh.source = source;
+  const NodeIndex index = readNodes(mesh);
+  mesh.dimension = elementDimension();
+  if (mesh.dimension < 2)
+    throw DataError(source + ": the mesh has no 2D or 3D elements (was it meshed?)");
+  collectElements(mesh.dimension, -1, index, source, mesh.cells);
+  mesh.groups = readGroups(index, source);
+  dropUnusedNodes(mesh);
   return mesh;
 }
 

@@ -1,19 +1,17 @@
 #pragma once
 // Reading meshes through the gmsh C++ API: from a .msh file (format 4 or 2) or from the model
-// currently held by gmsh (tests build geometry and mesh it in-process). gmsh is a process-wide
-// singleton: ensureGmsh() initializes it once (quiet terminal) and finalizes it at exit.
+// currently held by gmsh (tests build geometry and mesh it in-process), in the process's one gmsh
+// session (common/fem/GmshSession.hpp).
+#include "common/fem/GmshSession.hpp"
 #include "common/fem/Mesh.hpp"
 
 #include <string>
 
 namespace systole::fem {
 
-/// Initializes gmsh on first call (further calls do nothing); gmsh is finalized at process exit.
-void ensureGmsh();
-
-/// Reads a mesh file. Throws ConfigError naming the path when it cannot be read, DataError for
-/// element types this code does not support. Does not validate(); call it on the result.
-/// Replaces gmsh's current model.
+/// Reads a mesh file (a .geo file is meshed with its own settings). Throws ConfigError naming the
+/// path when it cannot be read, DataError for element types this code does not support. Does not
+/// validate(); call it on the result. Replaces gmsh's current model.
 Mesh readGmshMesh(const std::string& path);
 
 /// Reads a .geo (or .msh) file and meshes it with gmsh: elements of `order` (1 or 2), largest

@@ -1,9 +1,12 @@
 #pragma once
-// The fluid's computational mesh: straight-sided triangles (2D) or tetrahedra (3D) and the
-// boundary facets of every named physical group. Read from a gmsh .msh file (format 4; gmsh's own
-// reader parses it) or taken from the gmsh model currently in memory (tests build meshes with the
-// gmsh API). Second-order gmsh elements are accepted; only their corner nodes are used, since the
+// The fluid's view of a fem::Mesh (read from a gmsh file or taken from the gmsh model in memory;
+// tests build meshes with the gmsh API): the straight-sided triangles (2D) or tetrahedra (3D) on
+// their corner vertices, positively oriented, and the boundary facets of every named physical
+// group. Second-order gmsh elements are accepted; only their corner nodes are used, since the
 // Taylor–Hood velocity nodes are generated from the edges (fluid-solver/ns/VelocitySpace.hpp).
+// Vertices are numbered in the order the cells first use them.
+#include "common/fem/Mesh.hpp"
+
 #include <Eigen/Dense>
 
 #include <array>
@@ -27,16 +30,24 @@ struct FluidMesh {
   const std::vector<std::array<int, 3>>& boundary(const std::string& group) const;
   /// Sorted vertex indices on `group`'s facets.
   std::vector<int> boundaryVertices(const std::string& group) const;
+  /// Signed volume (area in 2D) of cell `c` with its vertices at `x` (3 × vertexCount()).
+  double signedVolume(const Eigen::Matrix3Xd& x, int c) const;
+  /// The cells back as a fem::Mesh of Tri3/Tet4 on these vertices (node tag v + 1, cell tag
+  /// c + 1, no groups): what the partitioner and the output writers take.
+  fem::Mesh linearMesh() const;
 };
 
-/// Reads a gmsh mesh file; initializes and finalizes gmsh itself (the caller must not hold a gmsh
-/// session open). Throws ConfigError for an unreadable file, a mesh without triangles or
-/// tetrahedra, or cells of mixed or unsupported type; DataError for an inverted or degenerate cell
-/// (naming it). Cells of negative orientation are reordered, not rejected: gmsh meshes of either
-/// orientation are valid input.
+/// The fluid's view of `mesh`. Throws ConfigError for a mesh without triangles or tetrahedra, or
+/// with cells of another type; DataError for a degenerate cell (naming it). Cells of negative
+/// orientation are reordered, not rejected: gmsh meshes of either orientation are valid input.
+FluidMesh fluidMeshOf(const fem::Mesh& mesh);
+
+/// Reads a gmsh mesh file (.msh, or a .geo meshed with its own settings) in a freshly restarted
+/// gmsh session, so that no option set by an earlier mesh of the process applies. Throws like
+/// fem::readGmshMesh and fluidMeshOf.
 FluidMesh readGmshFile(const std::string& path);
 
-/// The same from the gmsh model currently loaded (gmsh initialized by the caller).
+/// The same from the gmsh model currently loaded.
 FluidMesh fromGmshModel(const std::string& sourceName = "gmsh model");
 
 } // namespace systole::fluid::ns

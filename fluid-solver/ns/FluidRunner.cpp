@@ -42,20 +42,8 @@ FluidRunner::FluidRunner(const FluidSceneSettings& settings, FluidMesh mesh) : s
     forces_ = std::make_unique<ForceWriter>(settings_.outputDir, settings_.forces);
   if ((settings_.outputEvery > 0 || !settings_.watchPoints.empty()) && fem::worldRank() == 0) {
     std::filesystem::create_directories(settings_.outputDir);
-    outputMesh_ = std::make_unique<fem::Mesh>();
-    auto& out = *outputMesh_;
-    out.source = reference.source;
-    out.dimension = reference.dim;
-    out.coordinates.assign(reference.points.data(),
-                           reference.points.data() + 3 * reference.vertexCount());
-    for (int v = 0; v < reference.vertexCount(); ++v) out.nodeTags.push_back(v + 1);
-    fem::CellBlock block;
-    block.type = reference.dim == 2 ? fem::CellType::Tri3 : fem::CellType::Tet4;
-    for (int c = 0; c < reference.cellCount(); ++c) {
-      for (int k = 0; k <= reference.dim; ++k) block.nodes.push_back(reference.cells[c][k]);
-      block.tags.push_back(c + 1);
-    }
-    out.cells.push_back(block);
+    outputMesh_ = std::make_unique<fem::Mesh>(reference.linearMesh());
+    const auto& out = *outputMesh_;
     if (settings_.outputEvery > 0)
       fields_ = std::make_unique<fem::XdmfWriter>(settings_.outputDir + "/fluid", out);
     if (!settings_.watchPoints.empty()) {

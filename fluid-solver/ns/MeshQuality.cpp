@@ -9,13 +9,6 @@
 namespace systole::fluid::ns {
 namespace {
 
-double signedVolume(const FluidMesh& mesh, const Eigen::Matrix3Xd& x, int c) {
-  const auto& cell = mesh.cells[c];
-  Eigen::Matrix3d edges = Eigen::Matrix3d::Identity();
-  for (int k = 0; k < mesh.dim; ++k) edges.col(k) = x.col(cell[k + 1]) - x.col(cell[0]);
-  return edges.topLeftCorner(mesh.dim, mesh.dim).determinant() / (mesh.dim == 2 ? 2.0 : 6.0);
-}
-
 double meanRatio(const FluidMesh& mesh, const Eigen::Matrix3Xd& x, int c, double volume) {
   const auto& cell = mesh.cells[c];
   double squares = 0.0;
@@ -34,8 +27,8 @@ MeshQuality measureQuality(const FluidMesh& mesh, const Eigen::Matrix3Xd& vertic
   quality.minMeanRatio = std::numeric_limits<double>::max();
   double sum = 0.0;
   for (int c = 0; c < mesh.cellCount(); ++c) {
-    const double volume = signedVolume(mesh, vertices, c);
-    const double jacobian = volume / signedVolume(mesh, mesh.points, c);
+    const double volume = mesh.signedVolume(vertices, c);
+    const double jacobian = volume / mesh.signedVolume(mesh.points, c);
     if (jacobian < quality.minJacobian) {
       quality.minJacobian = jacobian;
       quality.worstCell = c;

@@ -5,7 +5,6 @@
 
 #include "common/Error.hpp"
 #include "common/fem/DistributedPetscSolver.hpp"
-#include "common/fem/Mesh.hpp"
 #include "common/fem/Partition.hpp"
 #include "common/fem/PetscSession.hpp"
 
@@ -30,21 +29,49 @@ long long faceKey(std::array<int, 3> v, int dim, long long n) {
   return ((v[0] + 1) * n + v[1]) * n + v[2];
 }
 
+// The element and the linear solver must fit together.
+void requireElementFits(const NavierStokesSettings& settings) {
+  const bool p1 = settings.element == FlowElement::StabilizedP1;
+  // The P1 kernel's Jacobian freezes the convecting velocity and τ (StabilizedP1Kernel.hpp).
+  if (p1 && settings.linearization == Linearization::Newton)
+    throw ConfigError("fluid: linearization newton is not available with element p1p1; use "
+                      "semi-implicit or picard");
+  // ILU needs the pressure diagonal that only the stabilized element has.
+  if (!p1 && settings.linear.kind == LinearSolverKind::Ilu)
+    throw ConfigError("fluid: linear-solver ilu needs element p1p1 (Taylor-Hood has a zero "
+                      "pressure block); use fieldsplit or direct");
+}
+
+// Per velocity node, the nodes it shares a cell with, sorted: all unknowns of a cell couple.
+std::vector<std::vector<int>> nodeNeighbours(const VelocitySpace& space) {
+  std::vector<std::set<int>> sets(space.nodeCount());
+  for (const auto& cell : space.cellNodes())
+    for (int a = 0; a < space.cellNodeCount(); ++a)
+      for (int b = 0; b < space.cellNodeCount(); ++b) sets[cell[a]].insert(cell[b]);
+  std::vector<std::vector<int>> neighbours(sets.size());
+  for (std::size_t node = 0; node < sets.size(); ++node)
+    neighbours[node].assign(sets[node].begin(), sets[node].end());
+  return neighbours;
+}
+
 } // namespace
 
 NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings settings)
     : mesh_(std::move(mesh)), settings_(std::move(settings)), dim_(mesh_.dim),
       space_(mesh_, settings_.element == FlowElement::StabilizedP1 ? 1 : 2) {
-  const bool p1 = settings_.element == FlowElement::StabilizedP1;
-  // The P1 kernel's Jacobian freezes the convecting velocity and τ (StabilizedP1Kernel.hpp).
-  if (p1 && settings_.linearization == Linearization::Newton)
-    throw ConfigError("fluid: linearization newton is not available with element p1p1; use "
-                      "semi-implicit or picard");
-  // ILU needs the pressure diagonal that only the stabilized element has.
-  if (!p1 && settings_.linear.kind == LinearSolverKind::Ilu)
-    throw ConfigError("fluid: linear-solver ilu needs element p1p1 (Taylor-Hood has a zero "
-                      "pressure block); use fieldsplit or direct");
-  // Every named group must exist; the opposite vertex of each boundary facet orients its normal.
+  requireElementFits(settings_);
+  findFacetOpposites();
+  pinPressure_ = std::none_of(settings_.boundaries.begin(), settings_.boundaries.end(),
+                              [](const BoundaryCondition& c) { return c.isNatural(); });
+  const auto pattern = buildJacobianStorage();
+  setUpLinearSolver();
+  setInitialState();
+  cells_ = CellAssembly::create(settings_.element, space_, *pattern, ownedCells_, blocks_.get());
+  checkCells(state_.vertices);
+}
+
+// Every named group must exist; the opposite vertex of each boundary facet orients its normal.
+void NavierStokesSolver::findFacetOpposites() {
   std::unordered_map<long long, int> wanted;
   for (const auto& condition : settings_.boundaries) {
     for (const auto& facet : mesh_.boundary(condition.group))
@@ -75,102 +102,86 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
       opposite.push_back(vertex);
     }
   }
-  pinPressure_ = std::none_of(settings_.boundaries.begin(), settings_.boundaries.end(),
-                              [](const BoundaryCondition& c) { return c.isNatural(); });
+}
 
-  // The sparsity pattern: all unknowns of a cell couple.
-  const int nodes = space_.nodeCount();
-  std::vector<std::set<int>> nodeNeighbours(nodes);
-  for (const auto& cell : space_.cellNodes())
-    for (int a = 0; a < space_.cellNodeCount(); ++a)
-      for (int b = 0; b < space_.cellNodeCount(); ++b) nodeNeighbours[cell[a]].insert(cell[b]);
+std::shared_ptr<fem::SparsityPattern> NavierStokesSolver::buildJacobianStorage() {
+  const auto neighbours = nodeNeighbours(space_);
   // One rank, P1–P1 with ilu: the Jacobian is assembled node by node (BlockMatrix), no CSR.
-  const bool blocked = p1 && fem::worldSize() == 1 && settings_.linear.kind == LinearSolverKind::Ilu;
-  if (blocked) {
-    std::vector<std::vector<int>> neighbours(nodes);
-    for (int node = 0; node < nodes; ++node)
-      neighbours[node].assign(nodeNeighbours[node].begin(), nodeNeighbours[node].end());
-    blocks_ = std::make_unique<BlockMatrix>(neighbours, dim_ + 1);
-  }
-  std::vector<std::vector<int>> rows(blocked ? 0 : unknownCount());
-  for (int node = 0; node < nodes && !blocked; ++node) {
-    std::vector<int> columns;
-    for (int j = 0; j < dim_; ++j)
-      for (int other : nodeNeighbours[node]) columns.push_back(j * nodes + other);
-    for (int other : nodeNeighbours[node])
-      if (other < mesh_.vertexCount()) columns.push_back(dim_ * nodes + other);
-    for (int i = 0; i < dim_; ++i) rows[i * nodes + node] = columns;
-    if (node < mesh_.vertexCount()) {
-      std::vector<int> pressureRow;
-      for (int j = 0; j < dim_; ++j)
-        for (int other : nodeNeighbours[node]) pressureRow.push_back(j * nodes + other);
-      for (int other : nodeNeighbours[node])
-        if (other < mesh_.vertexCount()) pressureRow.push_back(dim_ * nodes + other);
-      rows[dim_ * nodes + node] = pressureRow;
-    }
-  }
+  const bool blocked = settings_.element == FlowElement::StabilizedP1 && fem::worldSize() == 1 &&
+                       settings_.linear.kind == LinearSolverKind::Ilu;
   auto pattern = std::make_shared<fem::SparsityPattern>();
   pattern->rows = unknownCount();
-  pattern->rowStart.reserve(rows.size() + 1);
   pattern->rowStart.push_back(0);
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end());
+  if (blocked) {
+    blocks_ = std::make_unique<BlockMatrix>(neighbours, dim_ + 1);
+    return pattern;
+  }
+  // Point-wise rows: a velocity component or (at a vertex) the pressure couples to every
+  // velocity component and pressure of the nodes it shares a cell with.
+  const int nodes = space_.nodeCount();
+  std::vector<std::vector<int>> rows(unknownCount());
+  for (int node = 0; node < nodes; ++node) {
+    std::vector<int> columns;
+    for (int j = 0; j < dim_; ++j)
+      for (int other : neighbours[node]) columns.push_back(j * nodes + other);
+    for (int other : neighbours[node])
+      if (other < mesh_.vertexCount()) columns.push_back(dim_ * nodes + other);
+    std::sort(columns.begin(), columns.end());
+    for (int i = 0; i < dim_; ++i) rows[i * nodes + node] = columns;
+    if (node < mesh_.vertexCount()) rows[dim_ * nodes + node] = columns;
+  }
+  pattern->rowStart.reserve(rows.size() + 1);
+  for (const auto& row : rows) {
     pattern->columns.insert(pattern->columns.end(), row.begin(), row.end());
     pattern->rowStart.push_back(static_cast<int>(pattern->columns.size()));
   }
-  if (!blocked) jacobian_ = std::make_unique<fem::SparseMatrix>(pattern);
+  jacobian_ = std::make_unique<fem::SparseMatrix>(pattern);
+  return pattern;
+}
 
+void NavierStokesSolver::setUpLinearSolver() {
+  const bool p1 = settings_.element == FlowElement::StabilizedP1;
   rank_ = fem::worldRank();
   ranks_ = fem::worldSize();
   if (ranks_ == 1) {
     ownedCells_.resize(mesh_.cellCount());
     for (int c = 0; c < mesh_.cellCount(); ++c) ownedCells_[c] = c;
-    linearSolver_ = std::make_unique<PetscLinearSolver>(settings_.linear, dim_ * nodes);
-  } else {
-    // The partitioner works on a fem::Mesh: the same vertices and cells, one block.
-    fem::Mesh cells;
-    cells.dimension = dim_;
-    cells.coordinates.assign(mesh_.points.data(), mesh_.points.data() + 3 * mesh_.vertexCount());
-    cells.nodeTags.resize(mesh_.vertexCount());
-    fem::CellBlock block;
-    block.type = dim_ == 2 ? fem::CellType::Tri3 : fem::CellType::Tet4;
-    for (int c = 0; c < mesh_.cellCount(); ++c) {
-      for (int k = 0; k <= dim_; ++k) block.nodes.push_back(mesh_.cells[c][k]);
-      block.tags.push_back(static_cast<std::size_t>(c) + 1);
-    }
-    cells.cells.push_back(std::move(block));
-    const auto owner = fem::partitionCells(cells, ranks_).front();
-    for (int c = 0; c < mesh_.cellCount(); ++c)
-      if (owner[c] == rank_) ownedCells_.push_back(c);
-    // Field-split over ranks finds the pressure block by its zero diagonal (Taylor–Hood has no
-    // pressure–pressure term), since the distributed solver takes options only: the stabilized
-    // element, whose pressure block is not zero, gets block-Jacobi ILU instead.
-    if (p1 && settings_.linear.kind == LinearSolverKind::FieldSplit)
-      throw ConfigError("fluid: linear-solver fieldsplit with element p1p1 runs on one rank only; "
-                        "use ilu or direct");
-    const std::string options =
-        settings_.linear.kind == LinearSolverKind::Direct ||
-                settings_.linear.kind == LinearSolverKind::LaggedLu // a lagged LU on one rank only
-            ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
-        : settings_.linear.kind == LinearSolverKind::Ilu
-            ? "-ksp_type gmres -ksp_gmres_restart 100 -pc_type bjacobi -sub_pc_type ilu"
-            : "-ksp_type fgmres -ksp_gmres_restart 200 -pc_type fieldsplit "
-              "-pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur "
-              "-pc_fieldsplit_schur_fact_type upper -pc_fieldsplit_schur_precondition selfp "
-              "-fieldsplit_0_ksp_type preonly -fieldsplit_0_pc_type hypre "
-              "-fieldsplit_1_ksp_type preonly -fieldsplit_1_pc_type hypre";
-    distributedSolver_ = std::make_unique<fem::DistributedPetscSolver>(
-        options + (settings_.linear.extraOptions.empty() ? "" : " " + settings_.linear.extraOptions),
-        settings_.linear.relativeTolerance);
+    linearSolver_ = std::make_unique<PetscLinearSolver>(settings_.linear, dim_ * space_.nodeCount());
+    return;
   }
+  const auto owner = fem::partitionCells(mesh_.linearMesh(), ranks_).front();
+  for (int c = 0; c < mesh_.cellCount(); ++c)
+    if (owner[c] == rank_) ownedCells_.push_back(c);
+  // Field-split over ranks finds the pressure block by its zero diagonal (Taylor–Hood has no
+  // pressure–pressure term), since the distributed solver takes options only: the stabilized
+  // element, whose pressure block is not zero, gets block-Jacobi ILU instead.
+  if (p1 && settings_.linear.kind == LinearSolverKind::FieldSplit)
+    throw ConfigError("fluid: linear-solver fieldsplit with element p1p1 runs on one rank only; "
+                      "use ilu or direct");
+  const std::string options =
+      settings_.linear.kind == LinearSolverKind::Direct ||
+              settings_.linear.kind == LinearSolverKind::LaggedLu // a lagged LU on one rank only
+          ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
+      : settings_.linear.kind == LinearSolverKind::Ilu
+          ? "-ksp_type gmres -ksp_gmres_restart 100 -pc_type bjacobi -sub_pc_type ilu"
+          : "-ksp_type fgmres -ksp_gmres_restart 200 -pc_type fieldsplit "
+            "-pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur "
+            "-pc_fieldsplit_schur_fact_type upper -pc_fieldsplit_schur_precondition selfp "
+            "-fieldsplit_0_ksp_type preonly -fieldsplit_0_pc_type hypre "
+            "-fieldsplit_1_ksp_type preonly -fieldsplit_1_pc_type hypre";
+  distributedSolver_ = std::make_unique<fem::DistributedPetscSolver>(
+      options + (settings_.linear.extraOptions.empty() ? "" : " " + settings_.linear.extraOptions),
+      settings_.linear.relativeTolerance);
+}
 
+void NavierStokesSolver::setInitialState() {
   if (dim_ == 2 && settings_.initialVelocity.z() != 0.0)
     throw ConfigError(mesh_.source + ": initial velocity has z = " +
                       std::to_string(settings_.initialVelocity.z()) + " on a 2D mesh; give "
                       "initial: {velocity: [ux, uy, 0]}");
   state_.vertices = mesh_.points;
   state_.previousVertices = mesh_.points;
-  state_.velocity = settings_.initialVelocity.replicate(1, nodes);
+  state_.velocity = settings_.initialVelocity.replicate(1, space_.nodeCount());
   state_.previousVelocity = state_.velocity;
   state_.pressure = Eigen::VectorXd::Constant(mesh_.vertexCount(), settings_.initialPressure);
   state_.previousPressure = state_.pressure;
@@ -179,11 +190,9 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b)
     if (settings_.boundaries[b].isNatural())
       state_.outletFlow[b] = flowRate(settings_.boundaries[b].group);
-  cells_ = CellAssembly::create(settings_.element, space_, *pattern, ownedCells_, blocks_.get());
   state_.windkessel.resize(settings_.boundaries.size());
   for (std::size_t b = 0; b < settings_.boundaries.size(); ++b)
     state_.windkessel[b] = settings_.boundaries[b].referencePressure;
-  checkCells(state_.vertices);
 }
 
 NavierStokesSolver::~NavierStokesSolver() = default;

@@ -128,6 +128,13 @@ private:
     double dt = 0.0;                // 0: steady
     double time = 0.0;
   };
+  // The constructor's steps.
+  void findFacetOpposites();
+  /// blocks_ or jacobian_, and the point-wise sparsity pattern (empty rows with blocks_).
+  std::shared_ptr<fem::SparsityPattern> buildJacobianStorage();
+  void setUpLinearSolver();
+  void setInitialState();
+
   StepReport solve(const TimeLevel& level);
   /// The residual and, when `withJacobian`, the Jacobian (into blocks_ or jacobian_).
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,

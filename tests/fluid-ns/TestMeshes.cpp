@@ -1,5 +1,7 @@
 #include "TestMeshes.hpp"
 
+#include "common/fem/GmshSession.hpp"
+
 #include <gmsh.h>
 
 #include <cmath>
@@ -9,17 +11,15 @@
 namespace systole::fluid::ns::test {
 namespace {
 
+// A fresh gmsh (default options: each mesh alone), an empty model.
 void start() {
-  gmsh::initialize();
-  gmsh::option::setNumber("General.Terminal", 0);
+  fem::restartGmsh();
   gmsh::model::add("fluid-test");
 }
 
 FluidMesh finish(int dim) {
   gmsh::model::mesh::generate(dim);
-  FluidMesh mesh = fromGmshModel("test mesh");
-  gmsh::finalize();
-  return mesh;
+  return fromGmshModel("test mesh");
 }
 
 // Boundary entities of the single surface/volume, grouped by a classifier of their bounding box.
