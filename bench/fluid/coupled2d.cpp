@@ -109,100 +109,123 @@ struct Totals {
   }
 };
 
+struct Options {
+  std::string caseName = "flap", meshFile, linears = "direct,lagged-lu", csv, petsc;
+  int steps = 30, iterations = 2;
+  double dt = 0, newtonTolerance = 0;
+  int laggedIterations = 0;
+};
+
+Options parseArguments(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--case") o.caseName = value;
+    else if (key == "--mesh") o.meshFile = value;
+    else if (key == "--steps") o.steps = std::stoi(value);
+    else if (key == "--iterations") o.iterations = std::stoi(value);
+    else if (key == "--dt") o.dt = std::stod(value);
+    else if (key == "--linear") o.linears = value;
+    else if (key == "--csv") o.csv = value;
+    else if (key == "--petsc") o.petsc = value;
+    else if (key == "--newton-tolerance") o.newtonTolerance = std::stod(value);
+    else if (key == "--lagged-iterations") o.laggedIterations = std::stoi(value);
+    else throw ConfigError("unknown option " + key);
+  }
+  if (o.meshFile.empty())
+    o.meshFile = std::string(SYSTOLE_SOURCE_DIR) + (o.caseName == "turek-hron" ? "/meshes/fluid/turek-hron-fluid-coarse.geo"
+                                                                               : "/meshes/fluid/perpendicular-flap-fluid.geo");
+  return o;
+}
+
+// The windows of one solver: each solved `iterations` times from its start (the interface
+// increment a little off in all but the last); the totals leave out the first window, which
+// holds the one-off setup.
+Totals runWindows(NavierStokesSolver& solver, const FluidMesh& mesh, const MeshMotion& motion,
+                  const Case& c, const Options& o) {
+  const std::vector<int> interface = mesh.boundaryVertices(c.interface);
+  Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+  Totals totals;
+  for (int n = 1; n <= o.steps; ++n) {
+    const FlowState start = solver.state();
+    for (int k = 0; k < o.iterations; ++k) {
+      if (k > 0) solver.setState(start);
+      // The coupling's earlier guesses miss the window's interface increment by 5 %, then
+      // 0.5 %, ...: a predictor's error shrunk by each iteration.
+      const double off = k + 1 == o.iterations ? 1.0 : 1.0 + 0.05 * std::pow(0.1, k);
+      Eigen::Matrix3Xd boundary = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
+      for (const int v : interface)
+        boundary.col(v) = c.displacement(mesh.points.col(v), (n - 1) * c.dt) +
+                          off * (c.displacement(mesh.points.col(v), n * c.dt) -
+                                 c.displacement(mesh.points.col(v), (n - 1) * c.dt));
+      const Eigen::Matrix3Xd displacement = motion.solve(boundary, previous);
+      const StepReport report = solver.step(c.dt, mesh.points + displacement);
+      if (n > 1) totals.add(report);
+      if (k + 1 == o.iterations) previous = displacement;
+    }
+  }
+  return totals;
+}
+
+// Relative max-norm distance of `state` from `first`'s velocity and pressure.
+void difference(const FlowState& state, const FlowState& first, double& du, double& dp) {
+  du = (state.velocity - first.velocity).cwiseAbs().maxCoeff() / first.velocity.cwiseAbs().maxCoeff();
+  dp = (state.pressure - first.pressure).cwiseAbs().maxCoeff() / first.pressure.cwiseAbs().maxCoeff();
+}
+
+void printRow(std::ostream* csv, const Options& o, const std::string& name, int unknowns,
+              const Totals& totals, double du, double dp) {
+  const double s = 1e3 / totals.solves;
+  std::printf("%-11s %8d %8.1f %8.1f %8.1f %8.1f %8.1f %7.2f %7.2f %7.2f %10.2e %10.2e\n",
+              name.c_str(), unknowns, totals.seconds * s, totals.assembly * s,
+              totals.matrix * s, totals.preconditioner * s, totals.krylov * s,
+              double(totals.newton) / totals.solves, double(totals.linear) / totals.newton,
+              double(totals.factorizations) / totals.solves, du, dp);
+  if (csv)
+    *csv << o.caseName << ',' << name << ',' << unknowns << ',' << totals.seconds * s
+         << ',' << totals.assembly * s << ',' << totals.matrix * s << ','
+         << totals.preconditioner * s << ',' << totals.krylov * s << ','
+         << double(totals.newton) / totals.solves << ','
+         << double(totals.linear) / totals.newton << ','
+         << double(totals.factorizations) / totals.solves << ',' << du << ',' << dp << '\n';
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   try {
-    std::string caseName = "flap", meshFile, linears = "direct,lagged-lu", csv, petsc;
-    int steps = 30, iterations = 2;
-    double dt = 0, newtonTolerance = 0;
-    int laggedIterations = 0;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string key = argv[i], value = argv[i + 1];
-      if (key == "--case") caseName = value;
-      else if (key == "--mesh") meshFile = value;
-      else if (key == "--steps") steps = std::stoi(value);
-      else if (key == "--iterations") iterations = std::stoi(value);
-      else if (key == "--dt") dt = std::stod(value);
-      else if (key == "--linear") linears = value;
-      else if (key == "--csv") csv = value;
-      else if (key == "--petsc") petsc = value;
-      else if (key == "--newton-tolerance") newtonTolerance = std::stod(value);
-      else if (key == "--lagged-iterations") laggedIterations = std::stoi(value);
-      else throw ConfigError("unknown option " + key);
-    }
-    if (meshFile.empty())
-      meshFile = std::string(SYSTOLE_SOURCE_DIR) + (caseName == "turek-hron" ? "/meshes/fluid/turek-hron-fluid-coarse.geo"
-                                                                             : "/meshes/fluid/perpendicular-flap-fluid.geo");
-    const FluidMesh mesh = readGmshFile(meshFile);
-    Case c = makeCase(caseName);
-    if (dt > 0) c.dt = dt;
+    const Options o = parseArguments(argc, argv);
+    const FluidMesh mesh = readGmshFile(o.meshFile);
+    Case c = makeCase(o.caseName);
+    if (o.dt > 0) c.dt = o.dt;
     const MeshMotion motion(mesh, MeshMotionSettings{});
-    const std::vector<int> interface = mesh.boundaryVertices(c.interface);
 
     std::ofstream out;
-    if (!csv.empty()) {
-      out.open(csv);
+    if (!o.csv.empty()) {
+      out.open(o.csv);
       out << "case,linear,unknowns,ms_per_solve,assembly_ms,matrix_ms,preconditioner_ms,krylov_ms,"
              "newton_per_solve,linear_per_newton,factorizations_per_solve,velocity_difference,"
              "pressure_difference\n";
     }
-    std::printf("%s: %d triangles, Δt %g, %d windows × %d iterations\n", caseName.c_str(),
-                mesh.cellCount(), c.dt, steps, iterations);
+    std::printf("%s: %d triangles, Δt %g, %d windows × %d iterations\n", o.caseName.c_str(),
+                mesh.cellCount(), c.dt, o.steps, o.iterations);
     std::printf("%-11s %8s %8s %8s %8s %8s %8s %7s %7s %7s %10s %10s\n", "linear", "unknowns",
                 "ms/solve", "assembly", "matrix", "pc", "krylov", "newton", "lin/nwt", "LU/slv",
                 "du", "dp");
     FlowState first;
-    std::stringstream names(linears);
+    std::stringstream names(o.linears);
     for (std::string name; std::getline(names, name, ',');) {
       NavierStokesSettings settings = c.settings;
       settings.linear.kind = linearKind(name);
-      settings.linear.extraOptions = petsc;
-      if (newtonTolerance > 0) settings.linear.newtonTolerance = newtonTolerance;
-      if (laggedIterations > 0) settings.linear.laggedIterations = laggedIterations;
+      settings.linear.extraOptions = o.petsc;
+      if (o.newtonTolerance > 0) settings.linear.newtonTolerance = o.newtonTolerance;
+      if (o.laggedIterations > 0) settings.linear.laggedIterations = o.laggedIterations;
       NavierStokesSolver solver(mesh, settings);
-      Eigen::Matrix3Xd previous = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
-      Totals totals;
-      for (int n = 1; n <= steps; ++n) {
-        const FlowState start = solver.state();
-        for (int k = 0; k < iterations; ++k) {
-          if (k > 0) solver.setState(start);
-          // The coupling's earlier guesses miss the window's interface increment by 5 %, then
-          // 0.5 %, ...: a predictor's error shrunk by each iteration.
-          const double off = k + 1 == iterations ? 1.0 : 1.0 + 0.05 * std::pow(0.1, k);
-          Eigen::Matrix3Xd boundary = Eigen::Matrix3Xd::Zero(3, mesh.vertexCount());
-          for (const int v : interface)
-            boundary.col(v) = c.displacement(mesh.points.col(v), (n - 1) * c.dt) +
-                              off * (c.displacement(mesh.points.col(v), n * c.dt) -
-                                     c.displacement(mesh.points.col(v), (n - 1) * c.dt));
-          const Eigen::Matrix3Xd displacement = motion.solve(boundary, previous);
-          const StepReport report = solver.step(c.dt, mesh.points + displacement);
-          if (n > 1) totals.add(report); // the first window holds the one-off setup
-          if (k + 1 == iterations) previous = displacement;
-        }
-      }
+      const Totals totals = runWindows(solver, mesh, motion, c, o);
       double du = 0, dp = 0;
-      if (first.velocity.size() == 0) {
-        first = solver.state();
-      } else {
-        du = (solver.state().velocity - first.velocity).cwiseAbs().maxCoeff() /
-             first.velocity.cwiseAbs().maxCoeff();
-        dp = (solver.state().pressure - first.pressure).cwiseAbs().maxCoeff() /
-             first.pressure.cwiseAbs().maxCoeff();
-      }
-      const double s = 1e3 / totals.solves;
-      std::printf("%-11s %8d %8.1f %8.1f %8.1f %8.1f %8.1f %7.2f %7.2f %7.2f %10.2e %10.2e\n",
-                  name.c_str(), solver.unknownCount(), totals.seconds * s, totals.assembly * s,
-                  totals.matrix * s, totals.preconditioner * s, totals.krylov * s,
-                  double(totals.newton) / totals.solves, double(totals.linear) / totals.newton,
-                  double(totals.factorizations) / totals.solves, du, dp);
-      if (out.is_open())
-        out << caseName << ',' << name << ',' << solver.unknownCount() << ',' << totals.seconds * s
-            << ',' << totals.assembly * s << ',' << totals.matrix * s << ','
-            << totals.preconditioner * s << ',' << totals.krylov * s << ','
-            << double(totals.newton) / totals.solves << ','
-            << double(totals.linear) / totals.newton << ','
-            << double(totals.factorizations) / totals.solves << ',' << du << ',' << dp << '\n';
+      if (first.velocity.size() == 0) first = solver.state();
+      else difference(solver.state(), first, du, dp);
+      printRow(out.is_open() ? &out : nullptr, o, name, solver.unknownCount(), totals, du, dp);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -34,7 +34,6 @@
 #include "common/fem/WatchPoints.hpp"
 #include "solid-solver/fe/TimeIntegrator.hpp"
 
-#include <gmsh.h>
 
 #include <algorithm>
 #include <chrono>
@@ -83,106 +82,140 @@ void setTraction(solid::SolidModel& model, int load, double lift0, double t, dou
   }
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   double h = 0.005, dt = 1e-3, lift = 500, tangentReuse = solid::NewtonSettings{}.tangentReuse;
   int windows = 100, solves = 4;
   std::string csvPath = "out/bench/solid-flag.csv", solverKind = "cholmod";
+};
+
+// False (after the usage on stderr) for an unknown argument.
+bool parseArguments(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool value = i + 1 < argc;
-    if (arg == "--csv" && value) csvPath = argv[++i];
-    else if (arg == "--size" && value) h = std::stod(argv[++i]);
-    else if (arg == "--dt" && value) dt = std::stod(argv[++i]);
-    else if (arg == "--windows" && value) windows = std::stoi(argv[++i]);
-    else if (arg == "--lift" && value) lift = std::stod(argv[++i]);
-    else if (arg == "--solves" && value) solves = std::stoi(argv[++i]);
-    else if (arg == "--solver" && value) solverKind = argv[++i];
-    else if (arg == "--tangent-reuse" && value) tangentReuse = std::stod(argv[++i]);
+    if (arg == "--csv" && value) o.csvPath = argv[++i];
+    else if (arg == "--size" && value) o.h = std::stod(argv[++i]);
+    else if (arg == "--dt" && value) o.dt = std::stod(argv[++i]);
+    else if (arg == "--windows" && value) o.windows = std::stoi(argv[++i]);
+    else if (arg == "--lift" && value) o.lift = std::stod(argv[++i]);
+    else if (arg == "--solves" && value) o.solves = std::stoi(argv[++i]);
+    else if (arg == "--solver" && value) o.solverKind = argv[++i];
+    else if (arg == "--tangent-reuse" && value) o.tangentReuse = std::stod(argv[++i]);
     else {
       std::cerr << "systole-bench-solid-flag: unknown argument '" << arg
                 << "'; usage: [--csv PATH] [--size H] [--dt S] [--windows N] [--solves K] [--lift PA] [--solver cholmod|umfpack] [--tangent-reuse R]\n";
-      return 2;
+      return false;
     }
   }
+  return true;
+}
+
+solid::IntegratorSettings integratorSettings(const Options& o) {
+  solid::IntegratorSettings settings;
+  settings.scheme = solid::TimeScheme::Newmark;
+  settings.linearSolver.kind = o.solverKind;
+  settings.newton.tangentReuse = o.tangentReuse;
+  settings.loadStiffness = solid::loadStiffnessFromName("auto", o.solverKind);
+  return settings;
+}
+
+struct SolveTotals {
+  long iterations = 0, factorizations = 0, count = 0;
+  double solveMs = 0, solveCpuMs = 0, worst = 0;
+};
+
+// Every window solved `solves` times from its checkpoint, the traction's error shrinking.
+SolveTotals runWindows(solid::SolidModel& model, solid::TimeIntegrator& integrator, int load,
+                       const Options& o) {
+  SolveTotals t;
+  for (int n = 0; n < o.windows; ++n) {
+    const solid::SolidState checkpoint = integrator.state();
+    for (int k = 0; k < o.solves; ++k) {
+      integrator.restore(checkpoint);
+      const double error = k + 1 == o.solves ? 0.0 : (k % 2 ? -1 : 1) * 1e-2 * std::pow(10.0, -k);
+      setTraction(model, load, o.lift, checkpoint.time + o.dt, error);
+      const auto start = Clock::now();
+      const double cpuStart = cpuMs();
+      const solid::NewtonResult r = integrator.step(o.dt);
+      t.solveCpuMs += cpuMs() - cpuStart;
+      t.solveMs += msSince(start);
+      t.iterations += r.iterations;
+      t.factorizations += r.factorizations;
+      t.worst = std::max(t.worst, r.residual / r.reference);
+      ++t.count;
+    }
+  }
+  return t;
+}
+
+// The pieces of one Newton iteration at the final state (the tangent as the step forms it,
+// without inertia: the costs are the same).
+void printNewtonPieces(solid::SolidModel& model, const Eigen::VectorXd& u,
+                       const solid::IntegratorSettings& settings, double dt) {
+  Eigen::VectorXd f, y;
+  fem::SparseMatrix K(model.pattern()), M(model.pattern());
+  auto solver = fem::makeLinearSolver(settings.linearSolver);
+  const double withK = timeOf(20, [&] { model.internalForce(u, f, &K); });
+  const double withoutK = timeOf(50, [&] { model.internalForce(u, f, nullptr); });
+  const double external = timeOf(50, [&] { model.externalForce(u, 1.0, f); });
+  const double loadK = timeOf(20, [&] { model.addLoadStiffness(u, 1.0, K); K.symmetrize(); });
+  model.massMatrix(M);
+  const double multiply = timeOf(50, [&] { M.multiply(u, y); });
+  model.internalForce(u, f, &K);
+  for (std::size_t i = 0; i < K.values().size(); ++i) K.values()[i] += 4 / (dt * dt) * M.values()[i];
+  K.constrain(model.fixed());
+  const double analyse = timeOf(1, [&] { solver->setOperator(K); }); // with the symbolic analysis
+  const double factor = timeOf(20, [&] { solver->setOperator(K); });
+  const double backSubstitute = timeOf(50, [&] { solver->solve(f, y); });
+  const double massMs = timeOf(20, [&] { model.massMatrix(M); });
+  std::printf("\none Newton iteration's pieces [cpu ms]: internal force + tangent %.3f, internal force "
+              "alone %.3f, external force %.3f, load stiffness + symmetrize %.3f, M a %.3f, "
+              "factorization %.3f (the first, with the symbolic analysis, %.3f), back-substitution %.3f "
+              "(mass matrix %.3f, once)\n",
+              withK, withoutK, external, loadK, multiply, factor, analyse, backSubstitute, massMs);
+}
+
+void writeCsv(const std::string& csvPath, const std::string& name, const SolveTotals& t) {
+  std::filesystem::create_directories(std::filesystem::path(csvPath).parent_path());
+  std::ofstream csv(csvPath);
+  if (!csv) throw std::runtime_error(csvPath + ": cannot create");
+  csv << "case,ms_per_solve,cpu_ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual\n"
+      << name << "," << t.solveMs / t.count << "," << t.solveCpuMs / t.count << ","
+      << double(t.iterations) / t.count << "," << double(t.factorizations) / t.count << ","
+      << t.count << "," << t.worst << "\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parseArguments(argc, argv, o)) return 2;
   try {
     const double mu = 0.5e6, nu = 0.4;
     solid::SolidModel model(
-        fem::generateGmshMesh(SYSTOLE_SOURCE_DIR "/meshes/solid/turek-hron-csm.geo", 2, h),
+        fem::generateGmshMesh(SYSTOLE_SOURCE_DIR "/meshes/solid/turek-hron-csm.geo", 2, o.h),
         {solid::MaterialLaw::StVenantKirchhoff, 2 * mu * (1 + nu), nu, 1e4});
     model.fixGroup("clamp", 0, 0.0);
     model.fixGroup("clamp", 1, 0.0);
     const int load = model.addSurfaceLoad("interface", solid::SurfaceLoadKind::Traction, true, {0.0, 0.0});
-    solid::IntegratorSettings settings;
-    settings.scheme = solid::TimeScheme::Newmark;
-    settings.linearSolver.kind = solverKind;
-    settings.newton.tangentReuse = tangentReuse;
-    settings.loadStiffness = solid::loadStiffnessFromName("auto", solverKind);
+    const solid::IntegratorSettings settings = integratorSettings(o);
     solid::TimeIntegrator integrator(model, settings);
+    const SolveTotals t = runWindows(model, integrator, load, o);
 
-    long iterations = 0, factorizations = 0, count = 0;
-    double solveMs = 0, solveCpuMs = 0, worst = 0;
-    for (int n = 0; n < windows; ++n) {
-      const solid::SolidState checkpoint = integrator.state();
-      for (int k = 0; k < solves; ++k) {
-        integrator.restore(checkpoint);
-        const double error = k + 1 == solves ? 0.0 : (k % 2 ? -1 : 1) * 1e-2 * std::pow(10.0, -k);
-        setTraction(model, load, lift, checkpoint.time + dt, error);
-        const auto start = Clock::now();
-        const double cpuStart = cpuMs();
-        const solid::NewtonResult r = integrator.step(dt);
-        solveCpuMs += cpuMs() - cpuStart;
-        solveMs += msSince(start);
-        iterations += r.iterations;
-        factorizations += r.factorizations;
-        worst = std::max(worst, r.residual / r.reference);
-        ++count;
-      }
-    }
     const int tip = fem::nearestNode(model.mesh(), {0.6, 0.2, 0});
-    const std::string name = "flag-tri6-" + std::to_string(model.dofCount()) + "dof-" + solverKind;
+    const std::string name = "flag-tri6-" + std::to_string(model.dofCount()) + "dof-" + o.solverKind;
     std::printf("solid flag benchmark: %d nodes, %d DOF, dt = %g s, %d windows x %d solves; tip at t = %g: "
                 "(%.6e, %.6e) m\n",
-                model.mesh().nodeCount(), model.dofCount(), dt, windows, solves, integrator.state().time,
+                model.mesh().nodeCount(), model.dofCount(), o.dt, o.windows, o.solves, integrator.state().time,
                 integrator.state().u[2 * tip], integrator.state().u[2 * tip + 1]);
     std::printf("%-28s %9s %9s %13s %13s %7s %12s\n", "case", "ms/solve", "cpu ms", "newton/solve",
                 "factor/solve", "solves", "max |R|/ref");
-    std::printf("%-28s %9.3f %9.3f %13.3f %13.3f %7ld %12.2e\n", name.c_str(), solveMs / count,
-                solveCpuMs / count, double(iterations) / count, double(factorizations) / count, count, worst);
-
-    // The pieces of one Newton iteration at the final state (the tangent as the step forms it,
-    // without inertia: the costs are the same).
-    const Eigen::VectorXd u = integrator.state().u;
-    Eigen::VectorXd f, y;
-    fem::SparseMatrix K(model.pattern()), M(model.pattern());
-    auto solver = fem::makeLinearSolver(settings.linearSolver);
-    const double withK = timeOf(20, [&] { model.internalForce(u, f, &K); });
-    const double withoutK = timeOf(50, [&] { model.internalForce(u, f, nullptr); });
-    const double external = timeOf(50, [&] { model.externalForce(u, 1.0, f); });
-    const double loadK = timeOf(20, [&] { model.addLoadStiffness(u, 1.0, K); K.symmetrize(); });
-    model.massMatrix(M);
-    const double multiply = timeOf(50, [&] { M.multiply(u, y); });
-    model.internalForce(u, f, &K);
-    for (std::size_t i = 0; i < K.values().size(); ++i) K.values()[i] += 4 / (dt * dt) * M.values()[i];
-    K.constrain(model.fixed());
-    const double analyse = timeOf(1, [&] { solver->setOperator(K); }); // with the symbolic analysis
-    const double factor = timeOf(20, [&] { solver->setOperator(K); });
-    const double backSubstitute = timeOf(50, [&] { solver->solve(f, y); });
-    const double massMs = timeOf(20, [&] { model.massMatrix(M); });
-    std::printf("\none Newton iteration's pieces [cpu ms]: internal force + tangent %.3f, internal force "
-                "alone %.3f, external force %.3f, load stiffness + symmetrize %.3f, M a %.3f, "
-                "factorization %.3f (the first, with the symbolic analysis, %.3f), back-substitution %.3f "
-                "(mass matrix %.3f, once)\n",
-                withK, withoutK, external, loadK, multiply, factor, analyse, backSubstitute, massMs);
-
-    std::filesystem::create_directories(std::filesystem::path(csvPath).parent_path());
-    std::ofstream csv(csvPath);
-    if (!csv) throw std::runtime_error(csvPath + ": cannot create");
-    csv << "case,ms_per_solve,cpu_ms_per_solve,newton_per_solve,factorizations_per_solve,solves,max_relative_residual\n"
-        << name << "," << solveMs / count << "," << solveCpuMs / count << "," << double(iterations) / count << ","
-        << double(factorizations) / count << "," << count << "," << worst << "\n";
-    std::printf("CSV: %s\n", csvPath.c_str());
+    std::printf("%-28s %9.3f %9.3f %13.3f %13.3f %7ld %12.2e\n", name.c_str(), t.solveMs / t.count,
+                t.solveCpuMs / t.count, double(t.iterations) / t.count, double(t.factorizations) / t.count,
+                t.count, t.worst);
+    printNewtonPieces(model, integrator.state().u, settings, o.dt);
+    writeCsv(o.csvPath, name, t);
+    std::printf("CSV: %s\n", o.csvPath.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "systole-bench-solid-flag: " << e.what() << "\n";

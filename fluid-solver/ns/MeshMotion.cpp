@@ -1,6 +1,7 @@
 #include "fluid-solver/ns/MeshMotion.hpp"
 
 #include "common/Error.hpp"
+#include "common/fem/Geometry.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
@@ -47,10 +48,93 @@ MeshMotion::MeshMotion(const FluidMesh& mesh, const MeshMotionSettings& settings
   factorize(Eigen::Matrix3Xd::Zero(3, mesh.vertexCount()));
 }
 
+namespace {
+
+// Per cell of the mesh at `points`: its volume and the gradients of its d + 1 shape functions.
+struct CellGradients {
+  std::vector<double> volumes;
+  std::vector<Eigen::MatrixXd> gradients;
+  double largest = 0.0; // the largest volume
+};
+
+CellGradients cellGradients(const FluidMesh& mesh, const Eigen::Matrix3Xd& points) {
+  const int d = mesh.dim;
+  const auto& reference = fem::ReferenceElement::of(d == 2 ? fem::CellType::Tri3 : fem::CellType::Tet4);
+  CellGradients g;
+  g.volumes.resize(mesh.cellCount());
+  g.gradients.resize(mesh.cellCount());
+  Eigen::MatrixXd X(d + 1, d);
+  Eigen::VectorXd N;
+  for (int c = 0; c < mesh.cellCount(); ++c) {
+    for (int a = 0; a <= d; ++a) X.row(a) = points.col(mesh.cells[c][a]).head(d).transpose();
+    // A straight simplex: constant gradients, and det J = d! × its volume.
+    const double det = fem::physicalGradients(reference, X, Eigen::Vector3d::Zero(), N, g.gradients[c]);
+    g.volumes[c] = det / (d == 2 ? 2.0 : 6.0);
+    g.largest = std::max(g.largest, g.volumes[c]);
+  }
+  return g;
+}
+
+// The stiffened Laplacian's entries: harmonic, split into free × free (`inner`) and free ×
+// prescribed (`outer`, columns = vertices); biharmonic, whole (`all`) with the lumped mass.
+struct LaplacianEntries {
+  std::vector<Eigen::Triplet<double>> inner, outer, all;
+  std::vector<double> lumped;
+};
+
+LaplacianEntries laplacianEntries(const FluidMesh& mesh, const CellGradients& g, double stiffening,
+                                  const std::vector<int>& freeIndex, bool biharmonic) {
+  const int d = mesh.dim;
+  LaplacianEntries e;
+  e.lumped.assign(biharmonic ? mesh.vertexCount() : 0, 0.0);
+  for (int c = 0; c < mesh.cellCount(); ++c) {
+    const auto& cell = mesh.cells[c];
+    const double k = std::pow(g.largest / g.volumes[c], stiffening) * g.volumes[c];
+    const Eigen::MatrixXd local = k * g.gradients[c] * g.gradients[c].transpose();
+    for (int a = 0; a <= d; ++a) {
+      if (biharmonic) {
+        e.lumped[cell[a]] += g.volumes[c] / (d + 1);
+        for (int b = 0; b <= d; ++b) e.all.emplace_back(cell[a], cell[b], local(a, b));
+        continue; // the mixed system uses K whole, not split
+      }
+      const int row = freeIndex[cell[a]];
+      if (row < 0) continue;
+      for (int b = 0; b <= d; ++b) {
+        const int column = freeIndex[cell[b]];
+        if (column >= 0) e.inner.emplace_back(row, column, local(a, b));
+        else e.outer.emplace_back(row, cell[b], local(a, b));
+      }
+    }
+  }
+  return e;
+}
+
+// Ciarlet–Raviart: w = −∇·(k∇u) with lumped mass, ∇·(k∇w) = 0 at the free vertices; u given on
+// the boundary, and the w-equations of boundary vertices make ∂u/∂n = 0 there. As one symmetric
+// system in (w over all vertices, u over the `freeCount` free ones).
+Eigen::SparseMatrix<double> mixedSystem(const Eigen::SparseMatrix<double>& laplacian,
+                                        const std::vector<double>& lumped,
+                                        const std::vector<int>& freeIndex, int freeCount) {
+  const int all = static_cast<int>(laplacian.rows());
+  std::vector<Eigen::Triplet<double>> mixed;
+  for (int v = 0; v < all; ++v) mixed.emplace_back(v, v, lumped[v]);
+  for (int column = 0; column < all; ++column)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, column); it; ++it) {
+      const int free = freeIndex[column];
+      if (free < 0) continue;
+      mixed.emplace_back(static_cast<int>(it.row()), all + free, -it.value()); // −K_{:,F} u_F
+      mixed.emplace_back(all + free, static_cast<int>(it.row()), -it.value()); // −K_{F,:} w
+    }
+  Eigen::SparseMatrix<double> system(all + freeCount, all + freeCount);
+  system.setFromTriplets(mixed.begin(), mixed.end());
+  return system;
+}
+
+} // namespace
+
 void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
   // P1 Laplacian with stiffening (V_max / V_e)^χ, split into free and prescribed vertices.
   const FluidMesh& mesh = mesh_;
-  const Eigen::Matrix3Xd points = mesh.points + base;
   factorization_ = std::make_unique<Factorization>();
   base_ = base;
   auto& f = *factorization_;
@@ -60,73 +144,23 @@ void MeshMotion::factorize(const Eigen::Matrix3Xd& base) const {
       f.freeIndex[v] = static_cast<int>(f.freeVertices.size());
       f.freeVertices.push_back(v);
     }
-  const int d = mesh.dim;
-  std::vector<double> volumes(mesh.cellCount());
-  double largest = 0.0;
-  std::vector<Eigen::MatrixXd> gradients(mesh.cellCount());
-  for (int c = 0; c < mesh.cellCount(); ++c) {
-    const auto& cell = mesh.cells[c];
-    Eigen::MatrixXd J(d, d);
-    for (int k = 0; k < d; ++k)
-      J.col(k) = (points.col(cell[k + 1]) - points.col(cell[0])).head(d);
-    volumes[c] = J.determinant() / (d == 2 ? 2.0 : 6.0);
-    largest = std::max(largest, volumes[c]);
-    Eigen::MatrixXd G(d + 1, d);
-    G.bottomRows(d) = J.inverse();
-    G.row(0) = -G.bottomRows(d).colwise().sum();
-    gradients[c] = G;
-  }
   const bool biharmonic = settings_.method == MeshMotionMethod::Biharmonic;
-  std::vector<Eigen::Triplet<double>> inner, outer, all; // all, lumped: biharmonic only
-  std::vector<double> lumped(biharmonic ? mesh.vertexCount() : 0, 0.0);
-  for (int c = 0; c < mesh.cellCount(); ++c) {
-    const auto& cell = mesh.cells[c];
-    const double k = std::pow(largest / volumes[c], settings_.stiffening) * volumes[c];
-    const Eigen::MatrixXd local = k * gradients[c] * gradients[c].transpose();
-    for (int a = 0; a <= d; ++a) {
-      if (biharmonic) {
-        lumped[cell[a]] += volumes[c] / (d + 1);
-        for (int b = 0; b <= d; ++b) all.emplace_back(cell[a], cell[b], local(a, b));
-        continue; // the mixed system below uses K whole, not split
-      }
-      const int row = f.freeIndex[cell[a]];
-      if (row < 0) continue;
-      for (int b = 0; b <= d; ++b) {
-        const int column = f.freeIndex[cell[b]];
-        if (column >= 0) inner.emplace_back(row, column, local(a, b));
-        else outer.emplace_back(row, cell[b], local(a, b));
-      }
-    }
-  }
+  const auto entries = laplacianEntries(mesh, cellGradients(mesh, mesh.points + base),
+                                        settings_.stiffening, f.freeIndex, biharmonic);
   const int n = static_cast<int>(f.freeVertices.size());
   const std::string failed = mesh.source + ": mesh-motion matrix could not be factorized; is the mesh "
                                            "connected and are all boundary facets in physical groups?";
   if (biharmonic) {
-    // Ciarlet–Raviart: w = −∇·(k∇u) with lumped mass, ∇·(k∇w) = 0 at the free vertices; u given
-    // on the boundary, and the w-equations of boundary vertices make ∂u/∂n = 0 there. As one
-    // symmetric system in (w over all vertices, u over the free ones).
-    const int all_ = mesh.vertexCount();
-    f.laplacian.resize(all_, all_);
-    f.laplacian.setFromTriplets(all.begin(), all.end());
-    std::vector<Eigen::Triplet<double>> mixed;
-    for (int v = 0; v < all_; ++v) mixed.emplace_back(v, v, lumped[v]);
-    for (int column = 0; column < all_; ++column)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(f.laplacian, column); it; ++it) {
-        const int free = f.freeIndex[column];
-        if (free < 0) continue;
-        mixed.emplace_back(static_cast<int>(it.row()), all_ + free, -it.value()); // −K_{:,F} u_F
-        mixed.emplace_back(all_ + free, static_cast<int>(it.row()), -it.value()); // −K_{F,:} w
-      }
-    Eigen::SparseMatrix<double> system(all_ + n, all_ + n);
-    system.setFromTriplets(mixed.begin(), mixed.end());
-    f.mixed.compute(system);
+    f.laplacian.resize(mesh.vertexCount(), mesh.vertexCount());
+    f.laplacian.setFromTriplets(entries.all.begin(), entries.all.end());
+    f.mixed.compute(mixedSystem(f.laplacian, entries.lumped, f.freeIndex, n));
     if (f.mixed.info() != Eigen::Success) throw DataError(failed);
     return;
   }
   Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(inner.begin(), inner.end());
+  K.setFromTriplets(entries.inner.begin(), entries.inner.end());
   f.coupling.resize(n, mesh.vertexCount());
-  f.coupling.setFromTriplets(outer.begin(), outer.end());
+  f.coupling.setFromTriplets(entries.outer.begin(), entries.outer.end());
   if (n > 0) {
     f.cholesky.compute(K);
     if (f.cholesky.info() != Eigen::Success) throw DataError(failed);
