@@ -1,6 +1,6 @@
 #pragma once
 // Meshes for the fluid tests, generated with the gmsh API at test time (no binary files in the
-// repository). Each returns the FluidMesh and leaves gmsh finalized.
+// repository). Each meshes in a freshly restarted gmsh session and returns the FluidMesh.
 #include "fluid-solver/ns/FluidMesh.hpp"
 
 namespace systole::fluid::ns::test {
