@@ -101,7 +101,9 @@ FluidMesh pipeMesh(double size, const std::string& msh) {
   gmsh::model::mesh::generate(3);
   gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
   gmsh::write(msh);
-  return fromGmshModel("bench pipe");
+  FluidMesh mesh = fromGmshModel("bench pipe");
+  gmsh::clear(); // not held through the runs: our peak memory is the solver's
+  return mesh;
 }
 
 // CPU time of this process (all threads) [s]: what pimpleFoam's "ExecutionTime" reports for
