@@ -3,6 +3,7 @@
 // starts and stops it. Everything that meshes or reads meshes calls ensureGmsh() first.
 // Two gmsh 4.8 pitfalls live here too: its API throws std::string (not std::exception), and after
 // a failed mesh generation the library is unusable until finalize() + initialize().
+#include <exception>
 #include <string>
 
 namespace systole::fem {
@@ -15,14 +16,13 @@ void ensureGmsh();
 /// failed generate() and for meshes that must not inherit options an earlier mesh set.
 void restartGmsh();
 
+namespace detail {
+/// Restarts gmsh and throws ConfigError "<what>: <message>".
+[[noreturn]] void gmshFailed(const std::string& what, const std::string& message);
+} // namespace detail
+
 /// Runs `step` (gmsh calls); when gmsh fails (throws std::string or std::exception) restarts gmsh
 /// and throws ConfigError "<what>: <gmsh's message>".
-template <class Step> void runGmsh(const std::string& what, Step&& step);
-
-namespace detail {
-[[noreturn]] void gmshFailed(const std::string& what, const std::string& message);
-}
-
 template <class Step> void runGmsh(const std::string& what, Step&& step) {
   try {
     step();
