@@ -1,8 +1,8 @@
 # Model tube-1d: quasi-1D incompressible flow in a compliant tube, as a partitioned fluid and as the
-# monolithic reference (which substitutes the solid's tube law, hence the link to the solid models).
+# monolithic reference (which substitutes the tube law, common/tube, shared with the solid's wall).
 file(GLOB fluid_model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
 add_library(systole_fluid_models STATIC ${fluid_model_sources})
-target_link_libraries(systole_fluid_models PUBLIC systole_solid_models systole_common Eigen3::Eigen)
+target_link_libraries(systole_fluid_models PUBLIC systole_tube systole_common Eigen3::Eigen)
 
 # Models navier-stokes and stokes (fluid-solver/ns).
 add_subdirectory(ns)

@@ -41,8 +41,8 @@ systole_test(rigid-solver LIBS systole_rigid_models LABELS unit)
 # Integration cases bound each process they start themselves (runToEnd); ctest's bound only
 # catches a hung test binary, so it must exceed theirs: the tube's tolerance sweep (two runs of
 # up to 240 s each) took 105 s alone under the CI sanitizers on this machine, over 120 s at -j2.
-systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS integration
-  TIMEOUT 480)
+systole_test(integration LIBS systole_coupler_core systole_fluid_models systole_solid_models
+  systole_launcher_core LABELS integration TIMEOUT 480)
 systole_test(stability LIBS systole_coupler_core systole_fluid_models systole_launcher_core LABELS stability)
 
 # Transport (issue 8): the transport-independent integration cases ([transport]) once more over

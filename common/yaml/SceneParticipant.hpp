@@ -28,4 +28,17 @@ SceneParticipant findSceneParticipant(const yaml::Settings& scene, const std::st
 bool requireModel(const SceneParticipant& participant, std::string_view expected,
                   std::string_view solver);
 
+/// The `settings:` of participants.<name> as `read` gives them (a reader that records its errors
+/// in the document, e.g. a settings type's static read), or defaults when the model is not
+/// `model` (requireModel's error). Throws ConfigError with every problem found, one per line.
+template <class Reader>
+auto readModelSettings(const yaml::Settings& scene, const std::string& name, std::string_view model,
+                       std::string_view solver, Reader read) -> decltype(read(scene)) {
+  const SceneParticipant entry = findSceneParticipant(scene, name);
+  decltype(read(scene)) result{};
+  if (requireModel(entry, model, solver)) result = read(entry.settings);
+  scene.errors().throwIfAny();
+  return result;
+}
+
 } // namespace systole

@@ -23,7 +23,7 @@ Tube1dSettings Tube1dSettings::read(const yaml::Settings& node) {
   inlet.finish();
 
   const yaml::Settings wall = node.child("wall");
-  result.wall = solid::TubeLawParameters::read(wall);
+  result.wall = tube::TubeLawParameters::read(wall);
   wall.finish();
 
   node.finish();
@@ -32,11 +32,7 @@ Tube1dSettings Tube1dSettings::read(const yaml::Settings& node) {
 
 Tube1dSettings Tube1dSettings::fromScene(const yaml::Settings& scene,
                                          const std::string& participant) {
-  const SceneParticipant entry = findSceneParticipant(scene, participant);
-  Tube1dSettings result;
-  if (requireModel(entry, "tube-1d", "systole-fluid")) result = read(entry.settings);
-  scene.errors().throwIfAny();
-  return result;
+  return readModelSettings(scene, participant, "tube-1d", "systole-fluid", &Tube1dSettings::read);
 }
 
 Tube1dSettings Tube1dSettings::fromScene(const std::string& scenePath,

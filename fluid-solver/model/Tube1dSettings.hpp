@@ -7,13 +7,13 @@
 //   density: 1               # ρ [kg/m³], > 0
 //   inlet-velocity:          # v_in(t) = mean + amplitude sin(2π t / period) [m/s]
 //     {mean: 10, amplitude: 3, period: 0.2}
-//   wall:                    # the tube law, solid-solver/model/TubeLaw.hpp
+//   wall:                    # the tube law, common/tube/TubeLaw.hpp
 //     {young-modulus: 1e4, area: 1.0, pressure: 0.0}
 //   time-step: 0.005         # optional largest fluid step [s]; default: one step per window
 //
 // The fluid knows the wall because its non-reflecting outlet uses the tube's wave speed and the
 // monolithic reference substitutes the tube law; the coupled solid must use the same values.
-#include "solid-solver/model/TubeLaw.hpp"
+#include "common/tube/TubeLaw.hpp"
 
 #include <cmath>
 #include <limits>
@@ -42,7 +42,7 @@ struct Tube1dSettings {
   long cells = 100;     ///< N
   double density = 1.0; ///< ρ [kg/m³]
   InletVelocity inlet;
-  solid::TubeLawParameters wall;
+  tube::TubeLawParameters wall;
   /// Largest fluid time step [s]; infinity: take the coupling window (one step per window).
   double timeStep = std::numeric_limits<double>::infinity();
 

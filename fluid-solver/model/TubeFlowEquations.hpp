@@ -31,7 +31,7 @@
 // Outlet, vertex N (rows 2N, 2N+1):  v_N = 2 v_{N-1} − v_{N-2} (a numerical condition in place of
 // the outgoing characteristic v + c > 0), and non-reflection: the incoming Riemann invariant
 //     W⁻ = v − ∫_{a0}^{a(p)} c/a da = v − 4 (c(p0) − c(p)),   c(p) = sqrt((2β − p)/(2ρ)),
-// (exact for the tube law, TubeLaw.hpp; linearized it is p − ρ c v with the Moens–Korteweg c when
+// (exact for the tube law, common/tube/TubeLaw.hpp; linearized it is p − ρ c v with the Moens–Korteweg c when
 // p0 = 0) is held at its initial value W⁻_ref. It is written in p, not a, so the outlet condition
 // is the same in both modes.
 // With a rigid tube these boundaries reproduce the exact solution (v uniform, p linear) exactly.
@@ -67,7 +67,7 @@ public:
   TubeFlowEquations(const Tube1dSettings& settings, const FlowState& initial);
 
   const Tube1dSettings& settings() const { return settings_; }
-  const solid::TubeLaw& tubeLaw() const { return law_; }
+  const tube::TubeLaw& tubeLaw() const { return law_; }
   int vertexCount() const { return static_cast<int>(settings_.cells) + 1; }
   int unknownCount() const { return 2 * vertexCount(); }
   double spacing() const { return settings_.length / settings_.cells; }
@@ -103,7 +103,7 @@ public:
 
 private:
   Tube1dSettings settings_;
-  solid::TubeLaw law_;
+  tube::TubeLaw law_;
   double outletInvariant_ = 0.0;
 };
 

@@ -14,18 +14,15 @@ TubeWall1dSettings TubeWall1dSettings::read(const yaml::Settings& node) {
   TubeWall1dSettings result;
   result.length = node.number("length", defaults.length, yaml::Range::positive());
   result.cells = node.integer("cells", defaults.cells, yaml::Range::atLeast(1));
-  result.wall = TubeLawParameters::read(node);
+  result.wall = tube::TubeLawParameters::read(node);
   node.finish();
   return result;
 }
 
 TubeWall1dSettings TubeWall1dSettings::fromScene(const yaml::Settings& scene,
                                                  const std::string& participant) {
-  const SceneParticipant entry = findSceneParticipant(scene, participant);
-  TubeWall1dSettings result;
-  if (requireModel(entry, "tube-wall-1d", "systole-solid")) result = read(entry.settings);
-  scene.errors().throwIfAny();
-  return result;
+  return readModelSettings(scene, participant, "tube-wall-1d", "systole-solid",
+                           &TubeWall1dSettings::read);
 }
 
 TubeWall1dSettings TubeWall1dSettings::fromScene(const std::string& scenePath,

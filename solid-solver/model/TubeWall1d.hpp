@@ -1,6 +1,6 @@
 #pragma once
 // Model `tube-wall-1d`: the wall of the 1D elastic tube as N+1 independent points, each following
-// the tube law (TubeLaw.hpp) at its own pressure. The wall has no inertia and no state, so a time
+// the tube law (common/tube/TubeLaw.hpp) at its own pressure. The wall has no inertia and no state, so a time
 // step is a pointwise evaluation and a checkpoint is empty.
 //
 // Scene settings (participants.<name>.settings; every key optional, unknown keys rejected):
@@ -9,7 +9,7 @@
 //   young-modulus: 1e4  # E [Pa·m], > 0
 //   area: 1.0           # a0 [m²], > 0
 //   pressure: 0.0       # p0 [Pa], < E / r0
-#include "TubeLaw.hpp"
+#include "common/tube/TubeLaw.hpp"
 
 #include <span>
 #include <string>
@@ -20,7 +20,7 @@ namespace systole::solid {
 struct TubeWall1dSettings {
   double length = 10.0; ///< L [m]
   long cells = 100;     ///< N
-  TubeLawParameters wall;
+  tube::TubeLawParameters wall;
 
   /// Reads the keys above from `node`, then node.finish(). Records errors, does not throw.
   static TubeWall1dSettings read(const yaml::Settings& node);
@@ -36,7 +36,7 @@ public:
   explicit TubeWall1d(const TubeWall1dSettings& settings);
 
   const TubeWall1dSettings& settings() const { return settings_; }
-  const TubeLaw& law() const { return law_; }
+  const tube::TubeLaw& law() const { return law_; }
   /// N + 1.
   int vertexCount() const { return static_cast<int>(settings_.cells) + 1; }
   /// x_i = i L / N for i = 0..N [m].
@@ -49,7 +49,7 @@ public:
 
 private:
   TubeWall1dSettings settings_;
-  TubeLaw law_;
+  tube::TubeLaw law_;
 };
 
 } // namespace systole::solid

@@ -15,7 +15,7 @@ TEST_CASE("monolithic run of 100 steps of dt = 0.01 stays finite", "[monolithic]
   const auto snapshots = runMonolithic(settings, 0.01, 100);
   REQUIRE(snapshots.size() == 100);
   CHECK(snapshots.back().time == Approx(1.0));
-  const systole::solid::TubeLaw law(settings.wall);
+  const systole::tube::TubeLaw law(settings.wall);
   // Linear acoustics bound the pressure by the Joukowsky value ρ c |Δv| of the largest inlet
   // excursion, 94 · 3 = 282 Pa; allow for reflections off the inlet and nonlinearity.
   const double bound =
@@ -48,7 +48,7 @@ TEST_CASE("a pressure step travels at v + c (Moens-Korteweg)", "[monolithic][wav
     times.push_back(tube.state().time);
     pressures.push_back(tube.state().pressure[probe]);
   }
-  const systole::solid::TubeLaw law(settings.wall);
+  const systole::tube::TubeLaw law(settings.wall);
   const double c = law.waveSpeed(0.0, settings.density);
   REQUIRE(c == Approx(std::sqrt(1e4 / (2.0 * 1.0 * std::sqrt(1.0 / std::numbers::pi)))));
 

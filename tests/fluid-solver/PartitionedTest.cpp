@@ -18,7 +18,7 @@ std::span<const double> view(const Eigen::VectorXd& v) { return {v.data(), std::
 
 // Relative residual |a(P(a)) - a| / |a(P(a))| of one fluid solve from `start` with area `a`,
 // and the relaxed update of `a`.
-double relaxedIteration(Tube1d& fluid, const FlowState& start, const systole::solid::TubeLaw& law,
+double relaxedIteration(Tube1d& fluid, const FlowState& start, const systole::tube::TubeLaw& law,
                         double omega, Eigen::VectorXd& a) {
   fluid.setState(start);
   fluid.step(0.01, view(a));
@@ -55,7 +55,7 @@ TEST_CASE("under-relaxed coupling iterations converge to the monolithic solution
   // Measured for this discretization: ω = 0.05 converges, 0.06 and above do not; 0.04 needs
   // about 300 iterations to a residual of 1e-10 (and ω = 0.01 about 300 to 1e-5).
   const Tube1dSettings settings;
-  const systole::solid::TubeLaw law(settings.wall);
+  const systole::tube::TubeLaw law(settings.wall);
   MonolithicTube1d monolithic(settings);
   Tube1d fluid(settings);
   Eigen::VectorXd a = fluid.state().area;
@@ -79,7 +79,7 @@ TEST_CASE("under-relaxed coupling iterations converge to the monolithic solution
 
 TEST_CASE("plain Gauss-Seidel coupling iterations diverge", "[partitioned]") {
   const Tube1dSettings settings;
-  const systole::solid::TubeLaw law(settings.wall);
+  const systole::tube::TubeLaw law(settings.wall);
   Tube1d fluid(settings);
   const FlowState start = fluid.state();
   Eigen::VectorXd a = start.area;

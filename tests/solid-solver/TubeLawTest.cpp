@@ -1,6 +1,6 @@
 // The tube law against hand-computed values, its inverse, its derivatives and the two consequences
 // the fluid relies on (wave speed, Riemann-invariant integral).
-#include "solid-solver/model/TubeLaw.hpp"
+#include "common/tube/TubeLaw.hpp"
 #include "common/Error.hpp"
 #include "solid-solver/model/TubeWall1d.hpp"
 
@@ -10,8 +10,8 @@
 #include <limits>
 #include <vector>
 
-using systole::solid::TubeLaw;
-using systole::solid::TubeLawParameters;
+using systole::tube::TubeLaw;
+using systole::tube::TubeLawParameters;
 
 // Benchmark values: E = 1e4, a0 = 1, p0 = 0, so r0 = 1/sqrt(π) = 0.5641895835 and
 // 2β = E / r0 = 1e4 sqrt(π) = 17724.53850905516.

@@ -1,4 +1,4 @@
-#include "TubeLaw.hpp"
+#include "common/tube/TubeLaw.hpp"
 
 #include "common/yaml/Settings.hpp"
 
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-namespace systole::solid {
+namespace systole::tube {
 
 TubeLawParameters TubeLawParameters::read(const yaml::Settings& node) {
   TubeLawParameters defaults;
@@ -64,4 +64,4 @@ double TubeLaw::waveSpeedDerivative(double pressure, double density) const {
   return -1.0 / (4.0 * density * waveSpeed(pressure, density));
 }
 
-} // namespace systole::solid
+} // namespace systole::tube

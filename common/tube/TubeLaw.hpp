@@ -12,14 +12,16 @@
 //   wave speed   c(p)² = (a / ρ) dp/da = (2β - p) / (2ρ);  c(p0) = sqrt(E / (2 ρ r0)) when p0 = 0,
 //                the Moens–Korteweg speed;
 //   invariant    ∫_{a0}^{a(p)} c(a')/a' da' = 4 (c(p0) - c(p)),  the Riemann-invariant term.
-// They live here so the fluid's outlet condition and the solid cannot disagree about the wall.
+// They live here, apart from both solvers, so the fluid's outlet condition, its monolithic
+// reference and the solid's tube-wall-1d cannot disagree about the wall, and neither solver
+// includes the other's headers.
 #include <string>
 
 namespace systole::yaml {
 class Settings;
 }
 
-namespace systole::solid {
+namespace systole::tube {
 
 /// The wall of the tube. Defaults are the benchmark's values (SI units).
 struct TubeLawParameters {
@@ -64,4 +66,4 @@ private:
   double stiffness_;
 };
 
-} // namespace systole::solid
+} // namespace systole::tube
