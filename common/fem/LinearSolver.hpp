@@ -1,5 +1,5 @@
 #pragma once
-// Solvers for the assembled global system A x = b. Two implementations behind one interface:
+// Solvers for the assembled global system A x = b, behind one interface:
 //  - "cholmod": SuiteSparse CHOLMOD supernodal Cholesky, the fast direct choice on one rank for
 //    symmetric positive definite matrices (elasticity tangents away from buckling);
 //  - "umfpack": SuiteSparse UMFPACK LU, one rank, any square matrix (non-symmetric tangents);
@@ -7,7 +7,8 @@
 //      "-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg"
 //      "-ksp_type gmres -pc_type hypre"
 //      "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
-//    Each solver has its own options database, so two solvers in one process never mix options.
+//    Each solver has its own option prefix (petsc::Ksp), so two solvers in one process never mix
+//    options.
 //  - "petsc-mpi": the same KSP over all ranks of PETSC_COMM_WORLD; each rank passes its partial
 //    (own cells) matrix and the full right-hand side (see DistributedPetscSolver.hpp).
 #include "common/fem/SparseMatrix.hpp"

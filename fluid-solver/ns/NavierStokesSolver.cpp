@@ -143,25 +143,12 @@ NavierStokesSolver::NavierStokesSolver(FluidMesh mesh, NavierStokesSettings sett
     for (int c = 0; c < mesh_.cellCount(); ++c)
       if (owner[c] == rank_) ownedCells_.push_back(c);
     // Field-split over ranks finds the pressure block by its zero diagonal (Taylor–Hood has no
-    // pressure–pressure term), since the distributed solver takes options only: the stabilized
-    // element, whose pressure block is not zero, gets block-Jacobi ILU instead.
+    // pressure–pressure term): the stabilized element, whose pressure block is not zero, does not.
     if (p1 && settings_.linear.kind == LinearSolverKind::FieldSplit)
       throw ConfigError("fluid: linear-solver fieldsplit with element p1p1 runs on one rank only; "
                         "use ilu or direct");
-    const std::string options =
-        settings_.linear.kind == LinearSolverKind::Direct ||
-                settings_.linear.kind == LinearSolverKind::LaggedLu // a lagged LU on one rank only
-            ? "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"
-        : settings_.linear.kind == LinearSolverKind::Ilu
-            ? "-ksp_type gmres -ksp_gmres_restart 100 -pc_type bjacobi -sub_pc_type ilu"
-            : "-ksp_type fgmres -ksp_gmres_restart 200 -pc_type fieldsplit "
-              "-pc_fieldsplit_detect_saddle_point -pc_fieldsplit_type schur "
-              "-pc_fieldsplit_schur_fact_type upper -pc_fieldsplit_schur_precondition selfp "
-              "-fieldsplit_0_ksp_type preonly -fieldsplit_0_pc_type hypre "
-              "-fieldsplit_1_ksp_type preonly -fieldsplit_1_pc_type hypre";
     distributedSolver_ = std::make_unique<fem::DistributedPetscSolver>(
-        options + (settings_.linear.extraOptions.empty() ? "" : " " + settings_.linear.extraOptions),
-        settings_.linear.relativeTolerance);
+        distributedSolverOptions(settings_.linear), settings_.linear.relativeTolerance);
   }
 
   if (dim_ == 2 && settings_.initialVelocity.z() != 0.0)

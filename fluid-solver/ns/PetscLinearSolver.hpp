@@ -1,6 +1,7 @@
 #pragma once
-// The fluid's linear solves through PETSc KSP, on one rank (PETSC_COMM_SELF); over several ranks
-// the solver uses fem::DistributedPetscSolver instead (NavierStokesSolver.hpp).
+// The fluid's linear solves through PETSc KSP (fem::petsc::Ksp, the set-up shared with the solid's
+// fem::PetscSolver, and its CSR matrix), on one rank (PETSC_COMM_SELF); over several ranks the
+// solver uses fem::DistributedPetscSolver with distributedSolverOptions() (NavierStokesSolver.hpp).
 //   direct:      LU by MUMPS (robust).
 //   lagged-lu:   GMRES (right-preconditioned: it stops on the true residual) preconditioned by
 //                the MUMPS LU of an earlier matrix — an earlier Newton iteration, time step or
@@ -48,8 +49,10 @@ struct LinearSolverSettings {
   std::string extraOptions;         ///< PETSc options, without the solver's prefix
 };
 
-/// Initializes PETSc (and MPI) once per process; finalized at exit.
-void ensurePetscInitialized();
+/// The PETSc options of `settings` for fem::DistributedPetscSolver (several ranks), where the
+/// kinds map to what a distributed matrix supports: a lagged LU is a plain LU there, ilu is
+/// block-Jacobi ILU, and the field split finds the pressure block by its zero diagonal.
+std::string distributedSolverOptions(const LinearSolverSettings& settings);
 
 class PetscLinearSolver {
 public:
