@@ -31,7 +31,7 @@ function(systole_test name)
     PROPERTIES LABELS "${arg_LABELS}" TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
-systole_test(common LIBS systole_common)
+systole_test(common LIBS systole_common Eigen3::Eigen)
 systole_test(coupler LIBS systole_coupler_core gmsh::gmsh)
 systole_test(adapters LIBS systole_adapter systole_coupler_core)
 systole_test(fluid-solver LIBS systole_fluid_models)

@@ -1,6 +1,7 @@
 #pragma once
-// Newton's method for the sparse nonlinear systems of the tube models: one sparse LU (partial
-// pivoting, natural ordering) per iteration; the pattern is analysed once per solve.
+// Newton's method (the loop of common/Newton.hpp) for the sparse nonlinear systems of the tube
+// models: full Newton, one sparse LU (partial pivoting, natural ordering) per iteration, the
+// pattern analysed once per solve, stopped by the update test.
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 

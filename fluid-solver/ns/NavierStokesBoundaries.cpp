@@ -68,12 +68,18 @@ void NavierStokesSolver::addBoundaryTractions(const TimeLevel& level,
 }
 
 Eigen::Vector3d NavierStokesSolver::groupNormal(const std::string& group) const {
+  fluidSideVertices(group); // an unknown group, or one without a condition: the descriptive error
+  return groupNormal(group, state_.vertices);
+}
+
+Eigen::Vector3d NavierStokesSolver::groupNormal(const std::string& group,
+                                                const Eigen::Matrix3Xd& vertices) const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   const auto& facets = mesh_.boundary(group);
-  const auto& opposite = fluidSideVertices(group);
+  const auto& opposite = facetOpposite_.at(group);
   for (std::size_t f = 0; f < facets.size(); ++f) {
     double measure = 0.0;
-    const Eigen::Vector3d n = facetNormal(facets[f], state_.vertices, opposite[f], measure);
+    const Eigen::Vector3d n = facetNormal(facets[f], vertices, opposite[f], measure);
     sum += n * measure;
   }
   return sum.normalized();
@@ -92,21 +98,10 @@ Eigen::VectorXd NavierStokesSolver::dirichletValues(const TimeLevel& level) cons
   const int nodes = space_.nodeCount();
   Eigen::VectorXd fixed = Eigen::VectorXd::Constant(unknownCount(), kFree);
   using Kind = BoundaryCondition::Kind;
-  auto normalAt = [&](const std::string& group) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const auto& facets = mesh_.boundary(group);
-    const auto& opposite = facetOpposite_.at(group);
-    for (std::size_t f = 0; f < facets.size(); ++f) {
-      double measure;
-      const Eigen::Vector3d n = facetNormal(facets[f], level.vertices, opposite[f], measure);
-      sum += measure * n;
-    }
-    return Eigen::Vector3d(sum.normalized());
-  };
   // Symmetry first, then inlets, then walls: a node shared with a wall sticks to the wall.
   for (const auto& c : settings_.boundaries) {
     if (c.kind != Kind::Symmetry) continue;
-    const Eigen::Vector3d n = normalAt(c.group);
+    const Eigen::Vector3d n = groupNormal(c.group, level.vertices);
     int axis;
     if (n.cwiseAbs().maxCoeff(&axis) < 1.0 - 1e-8)
       throw ConfigError("boundary '" + c.group + "': symmetry planes must be normal to x, y or z "
@@ -117,45 +112,10 @@ Eigen::VectorXd NavierStokesSolver::dirichletValues(const TimeLevel& level) cons
   }
   for (const auto& c : settings_.boundaries) {
     if (c.kind != Kind::VelocityInlet) continue;
-    const Eigen::Vector3d n = normalAt(c.group);
+    const Eigen::Vector3d n = groupNormal(c.group, level.vertices);
     const std::vector<int> groupNodes = space_.groupNodes(c.group);
     const double scale = c.peakVelocity * c.time(level.time);
-    std::vector<double> profile(groupNodes.size(), 1.0);
-    if (c.profile == BoundaryCondition::Profile::Parabolic) {
-      const auto& facets = mesh_.boundary(c.group);
-      if (dim_ == 2) {
-        const Eigen::Vector3d t(-n.y(), n.x(), 0.0);
-        double lo = std::numeric_limits<double>::max(), hi = -lo;
-        for (int node : groupNodes) {
-          lo = std::min(lo, t.dot(level.nodes.col(node)));
-          hi = std::max(hi, t.dot(level.nodes.col(node)));
-        }
-        const double width = hi - lo;
-        for (std::size_t k = 0; k < groupNodes.size(); ++k) {
-          const double s = t.dot(level.nodes.col(groupNodes[k])) - lo;
-          profile[k] = 4.0 * s * (width - s) / (width * width);
-        }
-      } else {
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-        double area = 0.0;
-        for (const auto& facet : facets) {
-          const Eigen::Vector3d a = level.vertices.col(facet[0]), b = level.vertices.col(facet[1]),
-                                d = level.vertices.col(facet[2]);
-          const double facetArea = 0.5 * (b - a).cross(d - a).norm();
-          centre += facetArea * (a + b + d) / 3.0;
-          area += facetArea;
-        }
-        centre /= area;
-        double radius = 0.0;
-        auto radial = [&](int node) {
-          const Eigen::Vector3d r = level.nodes.col(node) - centre;
-          return (r - r.dot(n) * n).norm();
-        };
-        for (int node : groupNodes) radius = std::max(radius, radial(node));
-        for (std::size_t k = 0; k < groupNodes.size(); ++k)
-          profile[k] = std::max(0.0, 1.0 - std::pow(radial(groupNodes[k]) / radius, 2));
-      }
-    }
+    const std::vector<double> profile = inletProfile(c, n, groupNodes, level);
     for (std::size_t k = 0; k < groupNodes.size(); ++k)
       for (int i = 0; i < dim_; ++i)
         fixed[i * nodes + groupNodes[k]] =
@@ -169,6 +129,48 @@ Eigen::VectorXd NavierStokesSolver::dirichletValues(const TimeLevel& level) cons
   // Without a natural boundary the pressure is fixed only up to a constant: pin one vertex.
   if (pinPressure_) fixed[dim_ * nodes] = 0.0;
   return fixed;
+}
+
+std::vector<double> NavierStokesSolver::inletProfile(const BoundaryCondition& inlet,
+                                                     const Eigen::Vector3d& n,
+                                                     const std::vector<int>& groupNodes,
+                                                     const TimeLevel& level) const {
+  std::vector<double> profile(groupNodes.size(), 1.0);
+  if (inlet.profile != BoundaryCondition::Profile::Parabolic) return profile;
+  if (dim_ == 2) { // 4 s (w − s) / w² across the inlet's width w
+    const Eigen::Vector3d t(-n.y(), n.x(), 0.0);
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (int node : groupNodes) {
+      lo = std::min(lo, t.dot(level.nodes.col(node)));
+      hi = std::max(hi, t.dot(level.nodes.col(node)));
+    }
+    const double width = hi - lo;
+    for (std::size_t k = 0; k < groupNodes.size(); ++k) {
+      const double s = t.dot(level.nodes.col(groupNodes[k])) - lo;
+      profile[k] = 4.0 * s * (width - s) / (width * width);
+    }
+    return profile;
+  }
+  // 3D: 1 − (r / R)² about the area centre of the inlet's facets.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (const auto& facet : mesh_.boundary(inlet.group)) {
+    const Eigen::Vector3d a = level.vertices.col(facet[0]), b = level.vertices.col(facet[1]),
+                          d = level.vertices.col(facet[2]);
+    const double facetArea = 0.5 * (b - a).cross(d - a).norm();
+    centre += facetArea * (a + b + d) / 3.0;
+    area += facetArea;
+  }
+  centre /= area;
+  double radius = 0.0;
+  auto radial = [&](int node) {
+    const Eigen::Vector3d r = level.nodes.col(node) - centre;
+    return (r - r.dot(n) * n).norm();
+  };
+  for (int node : groupNodes) radius = std::max(radius, radial(node));
+  for (std::size_t k = 0; k < groupNodes.size(); ++k)
+    profile[k] = std::max(0.0, 1.0 - std::pow(radial(groupNodes[k]) / radius, 2));
+  return profile;
 }
 
 } // namespace systole::fluid::ns

@@ -219,37 +219,7 @@ StepReport NavierStokesSolver::solveSteady() {
 StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertices) {
   if (!(dt > 0)) throw DataError("fluid step: time step " + std::to_string(dt) + " must be > 0");
   checkCells(newVertices);
-  const bool second = settings_.scheme == TimeScheme::Bdf2 && state_.previousDt > 0;
-  // Variable-step BDF2 (ω = Δt_n/Δt_{n−1}); BDF1 for the first step or when chosen.
-  double a0 = 1.0, a1 = -1.0, a2 = 0.0;
-  if (second) {
-    const double omega = dt / state_.previousDt;
-    a0 = (1 + 2 * omega) / (1 + omega);
-    a1 = -(1 + omega);
-    a2 = omega * omega / (1 + omega);
-  }
-  TimeLevel level;
-  level.alpha = settings_.scheme == TimeScheme::Steady ? 0.0 : a0 / dt;
-  level.dt = settings_.scheme == TimeScheme::Steady ? 0.0 : dt;
-  if (settings_.linearization == Linearization::SemiImplicit) {
-    const double omega = second ? dt / state_.previousDt : 0.0;
-    level.advecting = (1 + omega) * state_.velocity - omega * state_.previousVelocity;
-    // A state restored from before previousPressure existed has none: no pressure trend then.
-    const bool trend = state_.previousPressure.size() == state_.pressure.size();
-    level.pressureGuess = trend ? Eigen::VectorXd((1 + omega) * state_.pressure -
-                                                  omega * state_.previousPressure)
-                                : state_.pressure;
-  }
-  level.vertices = newVertices;
-  level.nodes = space_.nodePositions(newVertices);
-  level.time = state_.time + dt;
-  const Eigen::Matrix3Xd vertexVelocity =
-      (a0 * newVertices + a1 * state_.vertices + a2 * state_.previousVertices) / dt;
-  level.meshVelocity = space_.extendToNodes(vertexVelocity);
-  level.history = settings_.scheme == TimeScheme::Steady
-                      ? Eigen::Matrix3Xd::Zero(3, space_.nodeCount())
-                      : Eigen::Matrix3Xd((a1 * state_.velocity + a2 * state_.previousVelocity) / dt);
-
+  TimeLevel level = nextLevel(dt, newVertices);
   const FlowState before = state_;
   // A repeated step (the next implicit coupling iteration of a window) starts Newton or Picard
   // from the last one's answer, which solves a nearby problem: only the iteration count depends
@@ -260,14 +230,7 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
   if (iterative && lastAnswer_.size() == unknownCount() && lastStart_ == state_.step &&
       lastStartTime_ == state_.time && lastDt_ == dt)
     level.guess = lastAnswer_;
-  // Lumped outlet models take the previous step's outflow (explicit in Q, stated in the header).
-  for (std::size_t b = 0; b < settings_.boundaries.size(); ++b) {
-    const auto& c = settings_.boundaries[b];
-    if (c.kind == BoundaryCondition::Kind::Windkessel)
-      state_.windkessel[b] += dt / c.compliance *
-                              (state_.outletFlow[b] -
-                               (state_.windkessel[b] - c.referencePressure) / c.distalResistance);
-  }
+  advanceWindkessels(dt);
   state_.previousVelocity = state_.velocity;
   state_.previousPressure = state_.pressure;
   state_.previousVertices = state_.vertices;
@@ -298,154 +261,50 @@ StepReport NavierStokesSolver::step(double dt, const Eigen::Matrix3Xd& newVertic
   return report;
 }
 
-StepReport NavierStokesSolver::solve(const TimeLevel& level) {
-  const auto start = std::chrono::steady_clock::now();
-  StepReport report;
-  Eigen::VectorXd x = level.guess.size() > 0 ? level.guess : packState();
-  const Eigen::VectorXd fixed = dirichletValues(level);
-  // Semi-implicit steps are linear (the convecting velocity is given); a steady solve has no
-  // earlier levels to extrapolate from and iterates as Picard.
-  const bool linear = settings_.model == FlowModel::Stokes || level.advecting.size() > 0;
-  const int velocities = dim_ * space_.nodeCount();
-  const int pressures = mesh_.vertexCount();
-  Eigen::VectorXd residual, raw, update;
-  const auto since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
-  auto mark = std::chrono::steady_clock::now();
-  assemble(level, x, residual, true);
-  report.assemblySeconds += since(mark);
-  // A linear step's residual after the solve is R(x) + K δ exactly: kept from the raw (before
-  // boundary rows) residual and matrix instead of assembling again (one rank: over several the
-  // matrix is partial).
-  const bool byLinearity = linear && ranks_ == 1;
-  if (byLinearity) {
-    raw = residual;
-    // The blocked matrix keeps only its Dirichlet rows' raw values (applyDirichlet).
-    if (!blocks_) rawMatrix_ = *jacobian_;
+NavierStokesSolver::TimeLevel NavierStokesSolver::nextLevel(double dt,
+                                                           const Eigen::Matrix3Xd& newVertices) const {
+  const bool second = settings_.scheme == TimeScheme::Bdf2 && state_.previousDt > 0;
+  // Variable-step BDF2 (ω = Δt_n/Δt_{n−1}); BDF1 for the first step or when chosen.
+  double a0 = 1.0, a1 = -1.0, a2 = 0.0;
+  if (second) {
+    const double omega = dt / state_.previousDt;
+    a0 = (1 + 2 * omega) / (1 + omega);
+    a1 = -(1 + omega);
+    a2 = omega * omega / (1 + omega);
   }
-  applyDirichlet(fixed, x, residual, true);
-  const double initialResidual = residual.lpNorm<Eigen::Infinity>();
-  const int factorizations = linearSolver_ ? linearSolver_->factorizations() : 0;
-  const bool lagged = linearSolver_ && settings_.linear.kind == LinearSolverKind::LaggedLu;
-  // Newton with a direct or lagged LU knows how well each linear solve went (stop test below).
-  const bool predict = !linear && settings_.linearization == Linearization::Newton &&
-                       linearSolver_ && (settings_.linear.kind == LinearSolverKind::Direct ||
-                                         settings_.linear.kind == LinearSolverKind::LaggedLu);
-  double lastDu = 0.0, lastDp = 0.0; // the previous iteration's updates
-  for (int iteration = 1;; ++iteration) {
-    // A semi-implicit step starts its Krylov solve from the extrapolated state (the convecting
-    // velocity and the pressure trend) instead of the last one: the same tolerance, relative to
-    // the right-hand side, is then reached in 6–8 % fewer ILU iterations (bench/fluid: 29.9 →
-    // 28.3 per step at 35 000 tets).
-    Eigen::VectorXd guess;
-    if (linear && level.advecting.size() > 0 && linearSolver_) {
-      guess.resize(x.size());
-      const int nodes = space_.nodeCount();
-      for (int i = 0; i < dim_; ++i)
-        for (int a = 0; a < nodes; ++a) guess[i * nodes + a] = level.advecting(i, a) - x[i * nodes + a];
-      guess.tail(pressures) = level.pressureGuess - x.tail(pressures);
-      for (int row = 0; row < unknownCount(); ++row)
-        if (!std::isnan(fixed[row])) guess[row] = fixed[row] - x[row]; // the identity rows
-    }
-    // Lagged LU inside Newton: loose at first (Newton corrects it), tighter later, where what a
-    // solve leaves decides whether the stop test below can end the iteration.
-    if (lagged)
-      linearSolver_->setRelativeTolerance(linear           ? 0.0
-                                          : iteration == 1 ? settings_.linear.newtonTolerance
-                                                           : 1e-1 * settings_.linear.newtonTolerance);
-    // Later Newton iterations of a step change the matrix little: the field split keeps the
-    // first iteration's preconditioner (its setup is a large share of a 3D solve).
-    report.linearIterations +=
-        linearSolve(-residual, update, iteration > 1, guess.size() > 0 ? &guess : nullptr);
-    if (linearSolver_) {
-      const auto& timing = linearSolver_->lastTiming();
-      report.matrixSeconds += timing.matrix;
-      report.preconditionerSeconds += timing.preconditioner;
-      report.krylovSeconds += timing.krylov;
-    }
-    x += update;
-    report.nonlinearIterations = iteration;
-    if (byLinearity) {
-      Eigen::VectorXd product;
-      if (blocks_) {
-        blocks_->multiply(update, product);
-        const double* row = rawRows_.data();
-        for (const int r : fixedRows_) product[r] = blocks_->savedRowProduct(r, row, update);
-      } else {
-        rawMatrix_->multiply(update, product);
-      }
-      raw += product;
-      break;
-    }
-    // The residual without boundary rows is kept for the wall forces; with them, for convergence.
-    mark = std::chrono::steady_clock::now();
-    assemble(level, x, raw, false);
-    report.assemblySeconds += since(mark);
-    residual = raw;
-    applyDirichlet(fixed, x, residual, false);
-    const double du = update.head(velocities).lpNorm<Eigen::Infinity>();
-    const double dp = update.tail(pressures).lpNorm<Eigen::Infinity>();
-    const double u = x.head(velocities).lpNorm<Eigen::Infinity>();
-    const double p = x.tail(pressures).lpNorm<Eigen::Infinity>();
-    const double tol = settings_.nonlinearTolerance;
-    // The pressure is measured against the dynamic pressure too: in a uniform flow it is zero up
-    // to roundoff, and roundoff must not count as an unconverged update.
-    const double pressureScale = std::max(p, settings_.density * u * u);
-    const bool smallUpdate = du <= tol * std::max(u, 1e-300) &&
-                             dp <= tol * std::max(pressureScale, 1e-300);
-    const bool smallResidual = residual.lpNorm<Eigen::Infinity>() <= tol * initialResidual;
-    // The update measures the last iterate's error, not this one's: Newton's next update is
-    // about θ² times this one (θ the last contraction) plus what the linear solve left. When
-    // that, with a margin of 10, is within the tolerance, the iteration that would only show it
-    // is skipped (on the flap's coupling iterations: 1e-13 updates after 1e-9 ones).
-    bool predicted = false;
-    if (predict && iteration > 1 && lastDu > 0 && lastDp > 0) {
-      const double thetaU = du / lastDu, thetaP = dp / lastDp;
-      const double left = linearSolver_->lastResidualRatio();
-      predicted = thetaU < 0.1 && thetaP < 0.1 &&
-                  10 * (thetaU * thetaU + left) * du <= tol * u &&
-                  10 * (thetaP * thetaP + left) * dp <= tol * pressureScale;
-    }
-    lastDu = du;
-    lastDp = dp;
-    if (linear || smallUpdate || smallResidual || predicted || (du == 0 && dp == 0)) break;
-    if (!std::isfinite(du) || iteration >= settings_.maxNonlinearIterations)
-      throw DataError("fluid step " + std::to_string(state_.step + 1) + " (t = " +
-                      std::to_string(level.time) + " s): nonlinear iteration did not converge in " +
-                      std::to_string(iteration) + " iterations (velocity update " +
-                      std::to_string(du) + "); reduce the time step or raise "
-                      "max-nonlinear-iterations");
-    mark = std::chrono::steady_clock::now();
-    assemble(level, x, residual, true);
-    report.assemblySeconds += since(mark);
-    applyDirichlet(fixed, x, residual, true);
+  TimeLevel level;
+  level.alpha = settings_.scheme == TimeScheme::Steady ? 0.0 : a0 / dt;
+  level.dt = settings_.scheme == TimeScheme::Steady ? 0.0 : dt;
+  if (settings_.linearization == Linearization::SemiImplicit) {
+    const double omega = second ? dt / state_.previousDt : 0.0;
+    level.advecting = (1 + omega) * state_.velocity - omega * state_.previousVelocity;
+    // A state restored from before previousPressure existed has none: no pressure trend then.
+    const bool trend = state_.previousPressure.size() == state_.pressure.size();
+    level.pressureGuess = trend ? Eigen::VectorXd((1 + omega) * state_.pressure -
+                                                  omega * state_.previousPressure)
+                                : state_.pressure;
   }
-  unpackState(x);
-  lastResidual_ = raw;
-  if (linearSolver_) report.factorizations = linearSolver_->factorizations() - factorizations;
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  level.vertices = newVertices;
+  level.nodes = space_.nodePositions(newVertices);
+  level.time = state_.time + dt;
+  const Eigen::Matrix3Xd vertexVelocity =
+      (a0 * newVertices + a1 * state_.vertices + a2 * state_.previousVertices) / dt;
+  level.meshVelocity = space_.extendToNodes(vertexVelocity);
+  level.history = settings_.scheme == TimeScheme::Steady
+                      ? Eigen::Matrix3Xd::Zero(3, space_.nodeCount())
+                      : Eigen::Matrix3Xd((a1 * state_.velocity + a2 * state_.previousVelocity) / dt);
+  return level;
 }
 
-int NavierStokesSolver::linearSolve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
-                                    bool reusePreconditioner, const Eigen::VectorXd* guess) {
-  if (linearSolver_) {
-    // ILU is also kept across steps: a step's matrix differs from the last by the change of the
-    // convecting velocity and of the mesh, and the old factorization stays a good preconditioner
-    // until the Krylov count grows by half over the count right after it was built.
-    const bool lagged = settings_.linear.kind == LinearSolverKind::Ilu && setupIterations_ > 0 &&
-                        lastIterations_ <= 1.5 * setupIterations_ + 2;
-    const bool reuse = reusePreconditioner || lagged;
-    lastIterations_ = blocks_ ? linearSolver_->solve(*blocks_, rhs, x, reuse, guess)
-                              : linearSolver_->solve(*jacobian_, rhs, x, reuse, guess);
-    if (!reuse) setupIterations_ = lastIterations_;
-    return lastIterations_;
+// Lumped outlet models take the previous step's outflow (explicit in Q, stated in the header).
+void NavierStokesSolver::advanceWindkessels(double dt) {
+  for (std::size_t b = 0; b < settings_.boundaries.size(); ++b) {
+    const auto& c = settings_.boundaries[b];
+    if (c.kind == BoundaryCondition::Kind::Windkessel)
+      state_.windkessel[b] += dt / c.compliance *
+                              (state_.outletFlow[b] -
+                               (state_.windkessel[b] - c.referencePressure) / c.distalResistance);
   }
-  distributedSolver_->setOperator(*jacobian_);
-  distributedSolver_->solve(rhs, x);
-  return std::max(1, distributedSolver_->lastIterations());
 }
 
 void NavierStokesSolver::applyDirichlet(const Eigen::VectorXd& fixed, const Eigen::VectorXd& x,

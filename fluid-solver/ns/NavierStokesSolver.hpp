@@ -128,6 +128,10 @@ private:
     double dt = 0.0;                // 0: steady
     double time = 0.0;
   };
+  class StepIteration; // the nonlinear iteration of solve() (NavierStokesIteration.cpp)
+  /// The time level of a step of dt to `newVertices` from the state (BDF coefficients, mesh velocity).
+  TimeLevel nextLevel(double dt, const Eigen::Matrix3Xd& newVertices) const;
+  void advanceWindkessels(double dt);
   StepReport solve(const TimeLevel& level);
   /// The residual and, when `withJacobian`, the Jacobian (into blocks_ or jacobian_).
   void assemble(const TimeLevel& level, const Eigen::VectorXd& x, Eigen::VectorXd& residual,
@@ -139,6 +143,12 @@ private:
   void addBoundaryTractions(const TimeLevel& level, Eigen::VectorXd& residual) const;
   /// Dirichlet values per unknown (NaN where free) at the new level.
   Eigen::VectorXd dirichletValues(const TimeLevel& level) const;
+  /// Per node of `groupNodes`, the shape of the inlet's velocity (1, or parabolic) at `level`;
+  /// `n` is the inlet's outward normal there.
+  std::vector<double> inletProfile(const BoundaryCondition& inlet, const Eigen::Vector3d& n,
+                                   const std::vector<int>& groupNodes, const TimeLevel& level) const;
+  /// Outward unit normal, area-weighted over `group` (which has a condition) at `vertices`.
+  Eigen::Vector3d groupNormal(const std::string& group, const Eigen::Matrix3Xd& vertices) const;
   Eigen::VectorXd packState() const { return pack(state_.velocity, state_.pressure); }
   Eigen::VectorXd pack(const Eigen::Matrix3Xd& velocity, const Eigen::VectorXd& pressure) const;
   void unpackState(const Eigen::VectorXd& x);

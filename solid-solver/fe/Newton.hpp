@@ -1,5 +1,6 @@
 #pragma once
-// Newton–Raphson with backtracking line search for R(u) = 0 on the free dofs. The caller's
+// Newton–Raphson with backtracking line search for R(u) = 0 on the free dofs: the loop of
+// common/Newton.hpp with the convergence test, line search and tangent reuse below. The caller's
 // `evaluate` fills R (constrained rows zero) and, when asked, the tangent ∂R/∂u with
 // constrained rows/columns replaced by the identity, and returns the force scale of that
 // evaluation: the largest norm among the terms R sums (load, internal force with reactions,
