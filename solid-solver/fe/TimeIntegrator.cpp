@@ -139,20 +139,42 @@ void TimeIntegrator::initialAcceleration() {
   state_.accelerationKnown = true;
 }
 
+namespace {
+
+struct AlphaCoefficients {
+  double am, af, beta, gamma;
+};
+
+// Newmark's average acceleration, or generalized-α's from ρ∞ (TimeIntegrator.hpp).
+AlphaCoefficients alphaCoefficients(const IntegratorSettings& settings) {
+  if (settings.scheme != TimeScheme::GeneralizedAlpha) return {0, 0, 0.25, 0.5};
+  const double rho = settings.spectralRadius;
+  const double am = (2 * rho - 1) / (rho + 1), af = rho / (rho + 1);
+  return {am, af, 0.25 * (1 - am + af) * (1 - am + af), 0.5 - am + af};
+}
+
+} // namespace
+
+bool TimeIntegrator::repeatsLastStep(double dt) const {
+  return lastStep_ == dt && lastStart_.time == state_.time && lastStart_.u.size() == state_.u.size() &&
+         lastStart_.u == state_.u && lastStart_.v == state_.v && lastStart_.a == state_.a;
+}
+
+Eigen::VectorXd TimeIntegrator::withPrescribed(const Eigen::VectorXd& from) const {
+  Eigen::VectorXd u = from;
+  for (int i = 0; i < model_.dofCount(); ++i)
+    if (model_.fixed()[i]) u[i] = model_.prescribed()[i];
+  return u;
+}
+
 NewtonResult TimeIntegrator::step(double dt) {
   if (settings_.scheme == TimeScheme::Static) {
     state_.time += dt;
     return solveStatic(1.0);
   }
   if (!state_.accelerationKnown) initialAcceleration();
-  double am = 0, af = 0, beta = 0.25, gamma = 0.5;
-  if (settings_.scheme == TimeScheme::GeneralizedAlpha) {
-    const double rho = settings_.spectralRadius;
-    am = (2 * rho - 1) / (rho + 1);
-    af = rho / (rho + 1);
-    gamma = 0.5 - am + af;
-    beta = 0.25 * (1 - am + af) * (1 - am + af);
-  }
+  const AlphaCoefficients alpha = alphaCoefficients(settings_);
+  const double am = alpha.am, af = alpha.af, beta = alpha.beta, gamma = alpha.gamma;
   const auto& fixed = model_.fixed();
   const SolidState old = state_;
   // a_{n+1}(u) = (u - u_n - dt v_n)/(β dt²) - (1/2 - β)/β a_n
@@ -188,15 +210,8 @@ NewtonResult TimeIntegrator::step(double dt) {
   // the solution moves them by 1e-6, making the Saint Venant-Kirchhoff tangent indefinite.
   // A repetition of the last step (implicit coupling: same start, same dt, a load changed by
   // the coupling's last correction) starts from that step's solution instead.
-  const bool repeat = lastStep_ == dt && lastStart_.time == old.time && lastStart_.u.size() == old.u.size() &&
-                      lastStart_.u == old.u && lastStart_.v == old.v && lastStart_.a == old.a;
-  auto start = [&](const Eigen::VectorXd& from) {
-    Eigen::VectorXd u = from;
-    for (int i = 0; i < model_.dofCount(); ++i)
-      if (fixed[i]) u[i] = model_.prescribed()[i];
-    return u;
-  };
-  Eigen::VectorXd u = start(repeat ? lastSolution_ : old.u);
+  const bool repeat = repeatsLastStep(dt);
+  Eigen::VectorXd u = withPrescribed(repeat ? lastSolution_ : old.u);
   Eigen::VectorXd probe;
   model_.externalForce(u, 1.0, probe);
   zeroFixed(fixed, probe);
@@ -209,7 +224,7 @@ NewtonResult TimeIntegrator::step(double dt) {
     result = solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
   } catch (const DataError&) {
     if (!repeat) throw;
-    u = start(old.u); // the last solution was a bad start for this load: the usual one
+    u = withPrescribed(old.u); // the last solution was a bad start for this load: the usual one
     result = solveNewton(evaluate, u, K_, *solver_, settings_.newton, probe.norm(), factored);
   }
   if (factored) tangentStep_ = dt;

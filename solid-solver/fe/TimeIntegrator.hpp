@@ -61,6 +61,10 @@ public:
 
 private:
   void initialAcceleration();
+  /// Whether a step of dt from the state repeats the last one (same start, same dt).
+  bool repeatsLastStep(double dt) const;
+  /// `from` with the prescribed values on the fixed dofs.
+  Eigen::VectorXd withPrescribed(const Eigen::VectorXd& from) const;
   /// Adds the load stiffness at u as the settings ask (before constraints are applied).
   void addLoadStiffness(const Eigen::VectorXd& u, double loadFactor, fem::SparseMatrix& K) const;
   SolidModel& model_;
