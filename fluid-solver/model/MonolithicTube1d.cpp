@@ -17,8 +17,7 @@ MonolithicTube1d::MonolithicTube1d(const Tube1dSettings& settings, NewtonOptions
 
 MonolithicTube1d::MonolithicTube1d(const Tube1dSettings& settings, FlowState initial,
                                    NewtonOptions newton)
-    : equations_(settings, initial), newton_(newton), state_(std::move(initial)) {
-  assert(state_.velocity.size() == vertexCount() && state_.pressure.size() == vertexCount());
+    : TubeModel(settings, std::move(initial), newton) {
   state_.area = equations_.lawArea(equations_.pack(state_));
 }
 
@@ -45,11 +44,6 @@ int MonolithicTube1d::step(double dt) {
   state_.area = equations_.lawArea(u);
   state_.time += dt;
   return iterations;
-}
-
-void MonolithicTube1d::setState(const FlowState& state) {
-  assert(state.velocity.size() == vertexCount());
-  state_ = state;
 }
 
 std::vector<TubeSnapshot> runMonolithic(const Tube1dSettings& settings, double dt, int steps) {

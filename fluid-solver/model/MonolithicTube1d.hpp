@@ -1,17 +1,16 @@
 #pragma once
 // The monolithic reference of the 1D elastic tube: the very equations of the partitioned fluid
-// (TubeFlowEquations) with the solid's tube law a_i = a(p_i) substituted, solved for (v, p) by one
+// (TubeFlowEquations) with the wall's tube law a_i = a(p_i) substituted, solved for (v, p) by one
 // Newton solve per time step. A converged partitioned run with the same step (one fluid step per
 // coupling window, window = dt) solves the same algebraic system each window, so it must agree
 // with this reference to the coupling tolerance; that is what the integration tests check.
-#include "Newton.hpp"
-#include "TubeFlowEquations.hpp"
+#include "TubeModel.hpp"
 
 #include <vector>
 
 namespace systole::fluid {
 
-class MonolithicTube1d {
+class MonolithicTube1d : public TubeModel {
 public:
   /// Starts from the rest state (restState()): v = inlet mean, p = p0, a = a0, t = 0.
   explicit MonolithicTube1d(const Tube1dSettings& settings, NewtonOptions newton = {});
@@ -19,21 +18,10 @@ public:
   /// outlet holds the incoming invariant of the initial outlet values.
   MonolithicTube1d(const Tube1dSettings& settings, FlowState initial, NewtonOptions newton = {});
 
-  const TubeFlowEquations& equations() const { return equations_; }
-  int vertexCount() const { return equations_.vertexCount(); }
-
   /// Advances by dt > 0. Postcondition: state() is the new level with area = a(pressure). Returns
   /// the Newton iterations. Throws DataError when Newton fails or a pressure leaves the tube
   /// law's range; the state is unchanged then.
   int step(double dt);
-
-  const FlowState& state() const { return state_; }
-  void setState(const FlowState& state);
-
-private:
-  TubeFlowEquations equations_;
-  NewtonOptions newton_;
-  FlowState state_;
 };
 
 /// Vertex values after one step, for comparisons with coupled runs.

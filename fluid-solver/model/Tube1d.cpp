@@ -12,9 +12,8 @@ Tube1d::Tube1d(const Tube1dSettings& settings, NewtonOptions newton)
     : Tube1d(settings, restState(settings), newton) {}
 
 Tube1d::Tube1d(const Tube1dSettings& settings, FlowState initial, NewtonOptions newton)
-    : equations_(settings, initial), newton_(newton), state_(std::move(initial)) {
-  assert(state_.velocity.size() == vertexCount() && state_.pressure.size() == vertexCount() &&
-         state_.area.size() == vertexCount());
+    : TubeModel(settings, std::move(initial), newton) {
+  assert(state_.area.size() == vertexCount());
 }
 
 std::vector<double> Tube1d::vertexPositions() const {
@@ -50,11 +49,6 @@ int Tube1d::step(double dt, std::span<const double> area) {
   state_.area = a;
   state_.time += dt;
   return iterations;
-}
-
-void Tube1d::setState(const FlowState& state) {
-  assert(state.velocity.size() == vertexCount());
-  state_ = state;
 }
 
 } // namespace systole::fluid

@@ -1,17 +1,14 @@
 #pragma once
 // Model `tube-1d` in partitioned mode: the fluid of the elastic tube, given the wall's area at the
 // new time level, solves TubeFlowEquations for velocity and pressure (one Newton solve per step).
-//
-// Ownership: a Tube1d owns its state; state()/setState() copy it, which is the whole checkpoint.
-#include "Newton.hpp"
-#include "TubeFlowEquations.hpp"
+#include "TubeModel.hpp"
 
 #include <span>
 #include <vector>
 
 namespace systole::fluid {
 
-class Tube1d {
+class Tube1d : public TubeModel {
 public:
   /// Starts from the rest state: v = inlet mean, p = p0, a = a0, t = 0.
   explicit Tube1d(const Tube1dSettings& settings, NewtonOptions newton = {});
@@ -19,8 +16,6 @@ public:
   /// outlet values.
   Tube1d(const Tube1dSettings& settings, FlowState initial, NewtonOptions newton = {});
 
-  const TubeFlowEquations& equations() const { return equations_; }
-  int vertexCount() const { return equations_.vertexCount(); }
   /// x_i = i L / N for i = 0..N [m].
   std::vector<double> vertexPositions() const;
 
@@ -29,15 +24,6 @@ public:
   /// Newton iterations. Throws DataError for a non-positive or non-finite area or a failed solve;
   /// the state is unchanged then.
   int step(double dt, std::span<const double> area);
-
-  const FlowState& state() const { return state_; }
-  /// Restores a state previously returned by state() (checkpoint). Pre: same vertex count.
-  void setState(const FlowState& state);
-
-private:
-  TubeFlowEquations equations_;
-  NewtonOptions newton_;
-  FlowState state_;
 };
 
 } // namespace systole::fluid
