@@ -123,3 +123,21 @@ TEST_CASE("symmetrize keeps the symmetric part: (A + A^T)/2") {
     largest = std::max(largest, std::abs(A.values()[k] - poisson.values()[k]));
   CHECK(largest < 1e-12);
 }
+
+TEST_CASE("two PETSc solvers in one process keep their options apart") {
+  // Each KSP reads its options under its own prefix (petsc::Ksp): the LU solver, made second,
+  // must not turn the CG solver into a direct one, nor CG's tolerance reach the LU solver.
+  const SparseMatrix A = poissonMatrix();
+  Eigen::VectorXd exact = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0), b, x;
+  A.multiply(exact, b);
+  auto cg = makeLinearSolver({"petsc", "-ksp_type cg -pc_type jacobi -ksp_rtol 1e-3", 1e-12});
+  auto lu = makeLinearSolver({"petsc", "-ksp_type preonly -pc_type lu", 1e-12});
+  cg->setOperator(A);
+  lu->setOperator(A);
+  lu->solve(b, x);
+  CHECK(lu->lastIterations() == 1);
+  CHECK((x - exact).norm() / exact.norm() < 1e-10);
+  cg->solve(b, x);
+  CHECK(cg->lastIterations() > 1);
+  CHECK((x - exact).norm() / exact.norm() > 1e-8); // stopped at its own loose tolerance
+}
