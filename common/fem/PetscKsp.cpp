@@ -30,7 +30,8 @@ std::string prefixed(const std::string& options, const std::string& prefix) {
 } // namespace
 
 void check(PetscErrorCode code, const char* what) {
-  if (code != 0) throw Error(std::string("PETSc failed in ") + what + " (error " + std::to_string(code) + ")");
+  if (code != 0)
+    throw Error(std::string("PETSc failed in ") + what + " (error " + std::to_string(code) + ")");
 }
 
 Ksp::Ksp(MPI_Comm comm, const std::string& name, const std::string& defaults,

@@ -25,7 +25,9 @@ private:
     lu_.analyzePattern(jacobian_);
     factorize(1);
   }
-  void direction(int, const Eigen::VectorXd&, Eigen::VectorXd& step) override { step = lu_.solve(-residual_); }
+  void direction(int, const Eigen::VectorXd&, Eigen::VectorXd& step) override {
+    step = lu_.solve(-residual_);
+  }
   void advance(int iteration, Eigen::VectorXd& u, const Eigen::VectorXd& step) override {
     u += step;
     if (!u.allFinite())

@@ -31,9 +31,9 @@
 // Outlet, vertex N (rows 2N, 2N+1):  v_N = 2 v_{N-1} − v_{N-2} (a numerical condition in place of
 // the outgoing characteristic v + c > 0), and non-reflection: the incoming Riemann invariant
 //     W⁻ = v − ∫_{a0}^{a(p)} c/a da = v − 4 (c(p0) − c(p)),   c(p) = sqrt((2β − p)/(2ρ)),
-// (exact for the tube law, common/tube/TubeLaw.hpp; linearized it is p − ρ c v with the Moens–Korteweg c when
-// p0 = 0) is held at its initial value W⁻_ref. It is written in p, not a, so the outlet condition
-// is the same in both modes.
+// (exact for the tube law, common/tube/TubeLaw.hpp; linearized it is p − ρ c v with the
+// Moens–Korteweg c when p0 = 0) is held at its initial value W⁻_ref. It is written in p, not a,
+// so the outlet condition is the same in both modes.
 // With a rigid tube these boundaries reproduce the exact solution (v uniform, p linear) exactly.
 //
 // Unknowns are interleaved per vertex, u = (v_0, p_0, v_1, p_1, ..., v_N, p_N), so the Jacobian

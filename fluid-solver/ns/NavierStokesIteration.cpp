@@ -37,7 +37,8 @@ public:
         byLinearity_(linear_ && solver.ranks_ == 1),
         lagged_(solver.linearSolver_ && solver.settings_.linear.kind == LinearSolverKind::LaggedLu),
         // Newton with a direct or lagged LU knows how well each linear solve went (converged()).
-        predict_(!linear_ && solver.settings_.linearization == Linearization::Newton && solver.linearSolver_ &&
+        predict_(!linear_ && solver.settings_.linearization == Linearization::Newton &&
+                 solver.linearSolver_ &&
                  (solver.settings_.linear.kind == LinearSolverKind::Direct ||
                   solver.settings_.linear.kind == LinearSolverKind::LaggedLu)) {}
 
@@ -68,7 +69,8 @@ private:
                                                               : 1e-1 * s_.settings_.linear.newtonTolerance);
     // Later Newton iterations of a step change the matrix little: the field split keeps the
     // first iteration's preconditioner (its setup is a large share of a 3D solve).
-    report.linearIterations += s_.linearSolve(-residual_, update, iteration > 1, guess.size() > 0 ? &guess : nullptr);
+    report.linearIterations +=
+        s_.linearSolve(-residual_, update, iteration > 1, guess.size() > 0 ? &guess : nullptr);
     if (s_.linearSolver_) {
       const auto& timing = s_.linearSolver_->lastTiming();
       report.matrixSeconds += timing.matrix;
@@ -116,8 +118,9 @@ private:
   }
 
   [[noreturn]] void fail(int iteration) override {
-    throw DataError("fluid step " + std::to_string(s_.state_.step + 1) + " (t = " + std::to_string(level_.time) +
-                    " s): nonlinear iteration did not converge in " + std::to_string(iteration) +
+    throw DataError("fluid step " + std::to_string(s_.state_.step + 1) + " (t = " +
+                    std::to_string(level_.time) + " s): nonlinear iteration did not converge in " +
+                    std::to_string(iteration) +
                     " iterations (velocity update " + std::to_string(lastDu_) +
                     "); reduce the time step or raise max-nonlinear-iterations");
   }
@@ -143,7 +146,8 @@ private:
   // θ² times this one (θ the last contraction) plus what the linear solve left. When that, with a
   // margin of 10, is within the tolerance, the iteration that would only show it is skipped (on
   // the flap's coupling iterations: 1e-13 updates after 1e-9 ones).
-  bool predictedConverged(int iteration, double du, double dp, double velocityBound, double pressureBound) const {
+  bool predictedConverged(int iteration, double du, double dp, double velocityBound,
+                          double pressureBound) const {
     if (!predict_ || iteration <= 1 || !(lastDu_ > 0) || !(lastDp_ > 0)) return false;
     const double thetaU = du / lastDu_, thetaP = dp / lastDp_;
     const double left = s_.linearSolver_->lastResidualRatio();

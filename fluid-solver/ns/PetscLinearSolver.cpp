@@ -92,7 +92,8 @@ private:
     values_ = blocks.values();
     index_.resize(size);
     for (int f = 0; f < fields; ++f)
-      for (int a = 0; a < blocks.nodes(); ++a) index_[f * blocks.nodes() + a] = blocks.position(a) * fields + f;
+      for (int a = 0; a < blocks.nodes(); ++a)
+        index_[f * blocks.nodes() + a] = blocks.position(a) * fields + f;
     check(MatCreateVecs(matrix_, &solution_, &rhs_), "MatCreateVecs");
   }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Model `tube-wall-1d`: the wall of the 1D elastic tube as N+1 independent points, each following
-// the tube law (common/tube/TubeLaw.hpp) at its own pressure. The wall has no inertia and no state, so a time
-// step is a pointwise evaluation and a checkpoint is empty.
+// the tube law (common/tube/TubeLaw.hpp) at its own pressure. The wall has no inertia and no
+// state, so a time step is a pointwise evaluation and a checkpoint is empty.
 //
 // Scene settings (participants.<name>.settings; every key optional, unknown keys rejected):
 //   length: 10          # tube length L [m], > 0
