@@ -222,8 +222,10 @@ public:
     protocol::Step step = protocol::decodeStep(awaitFrame());
     for (auto& b : step.data) {
       auto it = reads_.find({b.mesh, b.data});
-      if (it == reads_.end() || b.values.size() != it->second.values.size())
-        fail("the coupler sent unexpected data '" + b.data + "' on mesh '" + b.mesh + "'");
+      if (it == reads_.end() || b.dimension != it->second.dimension ||
+          b.values.size() != it->second.values.size())
+        fail("the coupler sent unexpected data '" + b.data + "' on mesh '" + b.mesh + "' (" +
+             std::to_string(b.values.size()) + " values of dimension " + std::to_string(b.dimension) + ")");
       it->second.values = std::move(b.values);
     }
     window_ = step.window;

@@ -23,7 +23,8 @@ namespace systole::protocol {
 
 constexpr std::uint32_t kMagic = 0x53595354;
 // 2: Advance carries the participant's solve time. 3: Mesh carries edges after quads.
-constexpr std::uint16_t kProtocolVersion = 3;
+// 4: Welcome and Step no longer carry what no participant read (window size and count, start).
+constexpr std::uint16_t kProtocolVersion = 4;
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::size_t kDefaultMaxPayload = 256u << 20; // 256 MiB, scene key coupler.max-frame-mib
 

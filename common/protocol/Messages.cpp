@@ -41,6 +41,19 @@ std::vector<DataBlock> getBlocks(ByteReader& r) {
   return blocks;
 }
 
+/// Refuse and Abort: a reason and nothing else.
+Frame encodeReason(MessageType type, const std::string& reason) {
+  ByteWriter w;
+  w.putString(reason);
+  return frameOf(type, w);
+}
+std::string decodeReason(const Frame& f, MessageType type) {
+  auto r = readerFor(f, type);
+  std::string reason = r.getString();
+  r.expectEnd();
+  return reason;
+}
+
 } // namespace
 
 Frame encode(const Hello& m) {
@@ -66,32 +79,19 @@ Hello decodeHello(const Frame& f) {
 
 Frame encode(const Welcome& m) {
   ByteWriter w;
-  w.put<double>(m.windowSize);
-  w.put<std::int64_t>(m.windows);
   w.put<std::uint8_t>(m.implicit ? 1 : 0);
   return frameOf(MessageType::Welcome, w);
 }
 Welcome decodeWelcome(const Frame& f) {
   auto r = readerFor(f, MessageType::Welcome);
   Welcome m;
-  m.windowSize = r.get<double>();
-  m.windows = r.get<std::int64_t>();
   m.implicit = r.get<std::uint8_t>() != 0;
   r.expectEnd();
   return m;
 }
 
-Frame encode(const Refuse& m) {
-  ByteWriter w;
-  w.putString(m.reason);
-  return frameOf(MessageType::Refuse, w);
-}
-Refuse decodeRefuse(const Frame& f) {
-  auto r = readerFor(f, MessageType::Refuse);
-  Refuse m{r.getString()};
-  r.expectEnd();
-  return m;
-}
+Frame encode(const Refuse& m) { return encodeReason(MessageType::Refuse, m.reason); }
+Refuse decodeRefuse(const Frame& f) { return Refuse{decodeReason(f, MessageType::Refuse)}; }
 
 Frame encode(const MeshMessage& m) {
   ByteWriter w;
@@ -131,7 +131,6 @@ Frame encode(const Step& m) {
   w.put<std::uint8_t>(static_cast<std::uint8_t>(m.action));
   w.put<std::uint8_t>(m.writeCheckpoint ? 1 : 0);
   w.put<std::int64_t>(m.window);
-  w.put<double>(m.windowStart);
   w.put<double>(m.windowSize);
   putBlocks(w, m.data);
   return frameOf(MessageType::Step, w);
@@ -145,7 +144,6 @@ Step decodeStep(const Frame& f) {
   m.action = static_cast<StepAction>(action);
   m.writeCheckpoint = r.get<std::uint8_t>() != 0;
   m.window = r.get<std::int64_t>();
-  m.windowStart = r.get<double>();
   m.windowSize = r.get<double>();
   m.data = getBlocks(r);
   r.expectEnd();
@@ -169,17 +167,8 @@ Advance decodeAdvance(const Frame& f) {
   return m;
 }
 
-Frame encode(const Abort& m) {
-  ByteWriter w;
-  w.putString(m.reason);
-  return frameOf(MessageType::Abort, w);
-}
-Abort decodeAbort(const Frame& f) {
-  auto r = readerFor(f, MessageType::Abort);
-  Abort m{r.getString()};
-  r.expectEnd();
-  return m;
-}
+Frame encode(const Abort& m) { return encodeReason(MessageType::Abort, m.reason); }
+Abort decodeAbort(const Frame& f) { return Abort{decodeReason(f, MessageType::Abort)}; }
 
 Frame encodeEmpty(MessageType type) { return Frame{type, {}}; }
 

@@ -24,9 +24,7 @@ struct Hello {
 };
 
 struct Welcome {
-  double windowSize = 0.0;
-  std::int64_t windows = 0;
-  bool implicit = false;
+  bool implicit = false; ///< the scheme repeats windows: checkpoints are asked for
 };
 
 struct Refuse {
@@ -62,7 +60,6 @@ struct Step {
   StepAction action = StepAction::NewWindow;
   bool writeCheckpoint = false; ///< implicit schemes, at the start of every window
   std::int64_t window = 0;      ///< 0-based window index
-  double windowStart = 0.0;     ///< [s]
   double windowSize = 0.0;      ///< [s]
   std::vector<DataBlock> data;  ///< data this participant reads, mapped to its mesh
 };
@@ -75,7 +72,6 @@ inline Step withoutData(const Step& step) {
   header.action = step.action;
   header.writeCheckpoint = step.writeCheckpoint;
   header.window = step.window;
-  header.windowStart = step.windowStart;
   header.windowSize = step.windowSize;
   return header;
 }

@@ -194,11 +194,7 @@ void ParticipantHub::handshake(const std::shared_ptr<transport::Channel>& channe
   r.channel = channel;
   channel->setPeer(l.who(static_cast<std::size_t>(hello.rank)));
   participantOf_[channel->id()] = RankOf{l.name, static_cast<std::size_t>(hello.rank)};
-  protocol::Welcome welcome;
-  welcome.windowSize = scene_.time.window;
-  welcome.windows = scene_.time.windows;
-  welcome.implicit = config::isImplicit(scene_.coupling.scheme);
-  channel->send(protocol::encode(welcome));
+  channel->send(protocol::encode(protocol::Welcome{config::isImplicit(scene_.coupling.scheme)}));
   log::info(l.who(static_cast<std::size_t>(hello.rank)), " connected");
 }
 

@@ -14,7 +14,6 @@ protocol::Step buildStep(const config::Scene& scene, const std::vector<CouplingD
   step.writeCheckpoint = implicit && action == protocol::StepAction::NewWindow;
   step.window = window;
   step.windowSize = scene.time.window;
-  step.windowStart = static_cast<double>(window) * scene.time.window;
   if (action != protocol::StepAction::Finish) {
     Stopwatch mapping(mappingSeconds);
     for (const auto& d : data)

@@ -110,14 +110,13 @@ TEST_CASE("messages round-trip and garbled payloads are refused", "[protocol]") 
   step.action = StepAction::RepeatWindow;
   step.writeCheckpoint = true;
   step.window = 41;
-  step.windowStart = 0.41;
   step.windowSize = 0.01;
   step.data.push_back(DataBlock{"Fluid-Nodes", "CrossSectionLength", 1, {1.0, 2.0, 3.5}});
   const Step back = decodeStep(encode(step));
   CHECK(back.action == StepAction::RepeatWindow);
   CHECK(back.writeCheckpoint);
   CHECK(back.window == 41);
-  CHECK(back.windowStart == 0.41);
+  CHECK(back.windowSize == 0.01);
   REQUIRE(back.data.size() == 1);
   CHECK(back.data[0].values == std::vector<double>{1.0, 2.0, 3.5});
 
@@ -144,4 +143,18 @@ TEST_CASE("an Advance carries the solver's solve time", "[protocol]") {
   CHECK(back.solveSeconds == 0.0421);
   REQUIRE(back.data.size() == 1);
   CHECK(back.data[0].values == std::vector<double>{0.5, -1.0, 2.0});
+}
+
+TEST_CASE("Welcome, Refuse and Abort round-trip; each decoder takes only its own type", "[protocol]") {
+  CHECK(decodeWelcome(encode(Welcome{true})).implicit);
+  CHECK_FALSE(decodeWelcome(encode(Welcome{false})).implicit);
+  CHECK(decodeRefuse(encode(Refuse{"wrong run token"})).reason == "wrong run token");
+  CHECK(decodeAbort(encode(Abort{"solver diverged"})).reason == "solver diverged");
+  CHECK(decodeAbort(encode(Abort{""})).reason.empty());
+  // Refuse and Abort share a layout: the type in the header still tells them apart.
+  CHECK_THROWS_WITH(decodeAbort(encode(Refuse{"no"})), Catch::Contains("got Refuse"));
+  CHECK_THROWS_WITH(decodeRefuse(encode(Abort{"no"})), Catch::Contains("got Abort"));
+  Frame longer = encode(Abort{"x"});
+  longer.payload.push_back(0);
+  CHECK_THROWS_WITH(decodeAbort(longer), Catch::Contains("trailing bytes"));
 }

@@ -73,7 +73,7 @@ struct FakeParticipants : scheme::SchemeIo {
     const auto& in = step.data[0].values;
     protocol::DataBlock out;
     out.dimension = 1;
-    const double t = step.windowStart + step.windowSize;
+    const double t = static_cast<double>(step.window) * step.windowSize + step.windowSize;
     for (double v : in) {
       if (who == "A") out.values.push_back(0.5 * v + 1 + t);
       else out.values.push_back(override ? override(v) : slope * v + 2);
