@@ -34,6 +34,8 @@ endfunction()
 systole_test(common LIBS systole_common)
 systole_test(coupler LIBS systole_coupler_core gmsh::gmsh)
 systole_test(adapters LIBS systole_adapter systole_coupler_core)
+# The C API's coupled test drives a participant written in C, compiled as C.
+target_sources(test_adapters PRIVATE adapters/c_participant.c)
 systole_test(fluid-solver LIBS systole_fluid_models)
 systole_test(solid-solver LIBS systole_solid_models)
 systole_test(launcher LIBS systole_launcher_core)

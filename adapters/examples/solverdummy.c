@@ -35,6 +35,38 @@ static int env_int(const char* key, int fallback) {
   return value && *value ? atoi(value) : fallback;
 }
 
+/* Same points as the C++ dummy, listed in reverse: the coupler's mapping sorts it out. With
+   several ranks, each registers its contiguous share of the list. Returns how many. */
+static int register_mesh(systole_participant* p, const char* mesh, int rank, int size,
+                         double* coords, int* ids) {
+  const int first = rank * N / size, n = (rank + 1) * N / size - first;
+  for (int i = 0; i < n; ++i) {
+    coords[3 * i] = (double)(N - 1 - (first + i));
+    coords[3 * i + 1] = 0.0;
+    coords[3 * i + 2] = 0.0;
+  }
+  check(p, systole_set_mesh_vertices(p, mesh, n, coords, ids), "set_mesh_vertices");
+  /* Optional connectivity, as in the C++ dummy: the edges between neighbouring vertices. */
+  for (int i = 0; i + 1 < n; ++i)
+    check(p, systole_set_mesh_edge(p, mesh, ids[i], ids[i + 1]), "set_mesh_edge");
+  return n;
+}
+
+/* 0 when the Displacement read in the window that ended at t is the fixed point, else 3. */
+static int check_window(const double* coords, const double* displacement, int n, long window,
+                        double t) {
+  for (int i = 0; i < n; ++i) {
+    const double x = coords[3 * i];
+    const double expected = 0.5 * expected_pressure(x, t) + x + t;
+    if (fabs(displacement[3 * i] - expected) > 1e-6 * (1 + fabs(expected))) {
+      fprintf(stderr, "[DummyC] error: window %ld: read Displacement_x %.12g at x=%g, fixed point %.12g\n",
+              window, displacement[3 * i], x, expected);
+      return 3;
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const char* scene = NULL;
   const char* name = "DummyC";
@@ -52,25 +84,10 @@ int main(int argc, char** argv) {
     fprintf(stderr, "[DummyC] error: %s\n", systole_last_error(NULL));
     return 2;
   }
-  /* Same points as the C++ dummy, listed in reverse: the coupler's mapping sorts it out. With
-     several ranks, each registers its contiguous share of the list. */
   double coords[3 * N];
   int ids[N];
-  const int first = rank * N / size, n = (rank + 1) * N / size - first;
-  for (int i = 0; i < n; ++i) {
-    coords[3 * i] = (double)(N - 1 - (first + i));
-    coords[3 * i + 1] = 0.0;
-    coords[3 * i + 2] = 0.0;
-  }
   const char* mesh = "DummyC-Mesh";
-  check(p, systole_set_mesh_vertices(p, mesh, n, coords, ids), "set_mesh_vertices");
-  /* Optional connectivity, as in the C++ dummy: the edges between neighbouring vertices. */
-  int edges[2 * N];
-  for (int i = 0; i + 1 < n; ++i) {
-    edges[2 * i] = ids[i];
-    edges[2 * i + 1] = ids[i + 1];
-  }
-  if (n > 1) check(p, systole_set_mesh_edges(p, mesh, n - 1, edges), "set_mesh_edges");
+  const int n = register_mesh(p, mesh, rank, size, coords, ids);
   check(p, systole_initialize(p), "initialize");
 
   double displacement[3 * N], pressure[N];
@@ -95,16 +112,12 @@ int main(int argc, char** argv) {
       continue;
     }
     t += dt;
+    check(p, systole_is_time_window_complete(p, &flag), "is_time_window_complete");
+    if (!flag) continue; /* within the window (subcycling): nothing to compare yet */
     ++window;
-    for (int i = 0; i < n && check_fixed_point; ++i) {
-      const double x = coords[3 * i];
-      const double expected = 0.5 * expected_pressure(x, t) + x + t;
-      if (fabs(displacement[3 * i] - expected) > 1e-6 * (1 + fabs(expected))) {
-        fprintf(stderr, "[DummyC] error: window %ld: read Displacement_x %.12g at x=%g, fixed point %.12g\n",
-                window, displacement[3 * i], x, expected);
-        systole_destroy(p);
-        return 3;
-      }
+    if (check_fixed_point && check_window(coords, displacement, n, window, t) != 0) {
+      systole_destroy(p);
+      return 3;
     }
   }
   check(p, systole_finalize(p), "finalize");

@@ -397,11 +397,11 @@ double Participant::getMaxTimeStepSize() const {
   return impl_->windowSize_ - impl_->timeInWindow_;
 }
 
-bool Participant::requiresWritingCheckpoint() {
+bool Participant::requiresWritingCheckpoint() const {
   return impl_->implicit_ && impl_->writeCheckpoint_;
 }
 
-bool Participant::requiresReadingCheckpoint() {
+bool Participant::requiresReadingCheckpoint() const {
   return impl_->implicit_ && impl_->readCheckpoint_;
 }
 

@@ -60,6 +60,16 @@ int systole_set_mesh_vertices(systole_participant* p, const char* mesh, int coun
     s.setMeshVertices(mesh, {coordinates, 3 * n}, {out, n});
   });
 }
+int systole_set_mesh_vertex(systole_participant* p, const char* mesh, const double* coordinates,
+                            int* id) {
+  return guarded(p, [&](systole::Participant& s) { *id = s.setMeshVertex(mesh, {coordinates, 3}); });
+}
+int systole_get_mesh_vertex_size(systole_participant* p, const char* mesh, int* count) {
+  return guarded(p, [&](systole::Participant& s) { *count = s.getMeshVertexSize(mesh); });
+}
+int systole_get_mesh_dimensions(systole_participant* p, const char* mesh, int* dimensions) {
+  return guarded(p, [&](systole::Participant& s) { *dimensions = s.getMeshDimensions(mesh); });
+}
 int systole_set_mesh_triangles(systole_participant* p, const char* mesh, int count, const int* v) {
   return guarded(p, [&](systole::Participant& s) { s.setMeshTriangles(mesh, ids(v, 3 * count)); });
 }
@@ -68,6 +78,9 @@ int systole_set_mesh_quads(systole_participant* p, const char* mesh, int count, 
 }
 int systole_set_mesh_edges(systole_participant* p, const char* mesh, int count, const int* v) {
   return guarded(p, [&](systole::Participant& s) { s.setMeshEdges(mesh, ids(v, 2 * count)); });
+}
+int systole_set_mesh_edge(systole_participant* p, const char* mesh, int first, int second) {
+  return guarded(p, [&](systole::Participant& s) { s.setMeshEdge(mesh, first, second); });
 }
 int systole_get_data_dimensions(systole_participant* p, const char* mesh, const char* data,
                                 int* dimensions) {
@@ -90,6 +103,9 @@ int systole_finalize(systole_participant* p) {
 }
 int systole_is_coupling_ongoing(systole_participant* p, int* result) {
   return guarded(p, [&](systole::Participant& s) { *result = s.isCouplingOngoing(); });
+}
+int systole_is_time_window_complete(systole_participant* p, int* result) {
+  return guarded(p, [&](systole::Participant& s) { *result = s.isTimeWindowComplete(); });
 }
 int systole_get_max_time_step_size(systole_participant* p, double* dt) {
   return guarded(p, [&](systole::Participant& s) { *dt = s.getMaxTimeStepSize(); });

@@ -42,8 +42,10 @@ using VertexID = std::int32_t;
 class Participant {
 public:
   /// `name` must be a participant of the scene; `rank`/`size` describe this process among the
-  /// participant's MPI ranks (1 rank until the MPI issue lands: size must be 1).
-  /// Throws ConfigError for an invalid scene or an unknown participant name.
+  /// participant's ranks: `size` must equal the scene's participants.<name>.ranks (default 1) and
+  /// 0 <= rank < size. Each rank registers its own part of every mesh (see setMeshVertices).
+  /// Throws ConfigError for an invalid scene, an unknown participant name or a rank/size the
+  /// scene does not give it.
   Participant(std::string_view name, std::string_view scenePath, int rank = 0, int size = 1);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -89,22 +91,34 @@ public:
   /// Tells the coupler this participant is done; returns when it has acknowledged.
   void finalize();
 
+  /// True from initialize() until the coupler ends the run (then call finalize()).
   bool isCouplingOngoing() const;
+  /// True when no window is in progress: after initialize(), and after an advance() that ended a
+  /// window the coupler accepted (explicit schemes: every window; implicit: once converged or
+  /// at max-iterations). False while subcycling and after an advance() whose window is repeated.
   bool isTimeWindowComplete() const;
   /// Time left in the current window [s].
   double getMaxTimeStepSize() const;
-  /// True once after initialize() and after every completed window in implicit schemes.
-  bool requiresWritingCheckpoint();
-  /// True after an advance() whose window did not converge: restore and repeat the window.
-  bool requiresReadingCheckpoint();
+  /// A query (asking again gives the same answer, nothing is consumed), as preCICE v3's: true in
+  /// implicit schemes from the start of a window (after initialize() or the advance() that
+  /// completed the previous window) until the first advance() in it; save your state then. A
+  /// repeated window starts from that checkpoint, so it is not asked for again. Always false in
+  /// explicit schemes.
+  bool requiresWritingCheckpoint() const;
+  /// A query like requiresWritingCheckpoint(): true after an advance() whose window did not
+  /// converge, until the next advance(): restore the saved state and repeat the window.
+  bool requiresReadingCheckpoint() const;
 
   // --- data -----------------------------------------------------------------------------------
   /// Values for the given vertices; `values.size()` == dimension × `ids.size()`. Non-finite values
   /// are rejected with an error naming the data and the first bad vertex.
   void writeData(std::string_view mesh, std::string_view data, std::span<const VertexID> ids,
                  std::span<const double> values);
-  /// The data the coupler sent for the current window. `relativeReadTime` in [0, remaining window
-  /// time] selects a time within the window; this version holds values constant over the window.
+  /// The data the coupler sent for the current window. The coupler exchanges one value per vertex
+  /// and window (for the window's end), so data are piecewise constant in time, as preCICE's
+  /// waveform of degree 0: every `relativeReadTime` in [0, getMaxTimeStepSize()] (measured from
+  /// the solver's current time, as in preCICE) reads that value; subcycling solvers pass their
+  /// step's dt and get it too. A time outside that range throws systole::Error.
   void readData(std::string_view mesh, std::string_view data, std::span<const VertexID> ids,
                 double relativeReadTime, std::span<double> values) const;
 

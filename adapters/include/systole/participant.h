@@ -22,10 +22,17 @@ const char* systole_last_error(const systole_participant* p);
 
 int systole_set_mesh_vertices(systole_participant* p, const char* mesh, int count,
                               const double* coordinates, int* ids);
+/* One vertex: coordinates holds x y z; its id lands in *id. */
+int systole_set_mesh_vertex(systole_participant* p, const char* mesh, const double* coordinates,
+                            int* id);
+int systole_get_mesh_vertex_size(systole_participant* p, const char* mesh, int* count);
+/* *dimensions = 3 (meshes are 3D; 1D and 2D solvers pass 0 for unused coordinates). */
+int systole_get_mesh_dimensions(systole_participant* p, const char* mesh, int* dimensions);
 int systole_set_mesh_triangles(systole_participant* p, const char* mesh, int count, const int* ids);
 int systole_set_mesh_quads(systole_participant* p, const char* mesh, int count, const int* ids);
 /* count edges of a 2D interface; ids holds 2 x count vertex ids (a0 b0 a1 b1 ...). */
 int systole_set_mesh_edges(systole_participant* p, const char* mesh, int count, const int* ids);
+int systole_set_mesh_edge(systole_participant* p, const char* mesh, int first, int second);
 int systole_get_data_dimensions(systole_participant* p, const char* mesh, const char* data,
                                 int* dimensions);
 /* *result = 1 when the scene has this participant write data on mesh, else 0. */
@@ -37,7 +44,9 @@ int systole_advance(systole_participant* p, double dt);
 int systole_finalize(systole_participant* p);
 
 int systole_is_coupling_ongoing(systole_participant* p, int* result);
+int systole_is_time_window_complete(systole_participant* p, int* result);
 int systole_get_max_time_step_size(systole_participant* p, double* dt);
+/* Queries, as in C++: asking again gives the same answer until the next advance. */
 int systole_requires_writing_checkpoint(systole_participant* p, int* result);
 int systole_requires_reading_checkpoint(systole_participant* p, int* result);
 
