@@ -1,10 +1,12 @@
 #include "systole/Participant.hpp"
 
 #include "CouplerAddress.hpp"
+#include "coupler/config/ChannelOptions.hpp"
 #include "coupler/config/SceneLoader.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "common/protocol/Messages.hpp"
+#include "common/transport/Address.hpp"
 #include "common/transport/IoThread.hpp"
 #include "common/transport/BufferMemory.hpp"
 #include "common/transport/MpiEngine.hpp"
@@ -166,13 +168,9 @@ public:
         throw Error("initialize(): mesh '" + n + "' has no vertices; call setMeshVertices first");
     const adapter::CouplerAddress where = adapter::findCoupler(scene_);
     transport::keepFreedMemory();
-    transport::ChannelOptions options;
-    options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
-    options.heartbeat = scene_.coupler.heartbeat;
-    options.peerTimeout = scene_.coupler.peerTimeout;
-    options.firstFrameTimeout = scene_.coupler.connectTimeout;
+    const transport::ChannelOptions options = config::channelOptions(scene_.coupler);
     transport::ConnectLock connectLock; // held until the coupler's Welcome (see ConnectLock)
-    if (where.address.rfind("mpi-port:", 0) == 0) {
+    if (transport::MpiPortAddress::matches(where.address)) {
       const std::string run = adapter::runDirectory(scene_);
       transport::useOmpiServer(transport::ompiServerUriPath(run));
       transport::MpiEngine::instance(); // initialises MPI before connectGroup() asks it

@@ -1,6 +1,7 @@
 #include "Exchange.hpp"
 
 #include "common/protocol/Messages.hpp"
+#include "common/transport/Address.hpp"
 #include "common/transport/IoThread.hpp"
 #include "common/transport/MpiEngine.hpp"
 #include "common/transport/MpiPortChannel.hpp"
@@ -40,6 +41,9 @@ protocol::DataBlock block(std::size_t vertices) {
   for (std::size_t i = 0; i < b.values.size(); ++i) b.values[i] = 1e-3 * static_cast<double>(i);
   return b;
 }
+
+/// Any free port on the loopback interface.
+const std::string kLoopback = transport::TcpAddress{"127.0.0.1", 0}.toString();
 
 transport::Event next(transport::Inbox& inbox) {
   auto e = inbox.pop(Clock::now() + std::chrono::seconds(60));
@@ -133,7 +137,8 @@ Timing timeSocket(const std::string& kind, std::size_t vertices, int repeat) {
     transport::ChannelOptions options;
     transport::Inbox couplerInbox, participantInbox;
     transport::IoThread couplerIo(couplerInbox), participantIo(participantInbox);
-    transport::SocketListener listener(couplerIo.context(), kind == "unix" ? "unix:" + path : "tcp://127.0.0.1:0",
+    transport::SocketListener listener(couplerIo.context(),
+                                       kind == "unix" ? transport::UnixAddress{path}.toString() : kLoopback,
                                        couplerInbox, options);
     auto channel = transport::connectSocket(participantIo.context(), listener.address(), participantInbox,
                                             options, 10);

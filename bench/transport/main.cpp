@@ -14,6 +14,7 @@
 //                   iteration on the same case; target ratio <= 0.5.
 // The MPI rows run in a child job (mpirun -np 2 of this executable with --mpi-worker FILE).
 #include "Exchange.hpp"
+#include "common/transport/Address.hpp"
 #include "common/transport/BufferMemory.hpp"
 #include "common/transport/MpiEngine.hpp"
 
@@ -73,7 +74,7 @@ double dummiesPerIteration(const std::string& listen) {
   // Convergence is unreachable, so every window takes max-iterations = 2 iterations.
   std::ofstream(dir / "scene.yaml")
       << "scene: bench-dummies\ntime: {window: 0.001, end: 1.0}\n"
-      << "coupler: {listen: " << (listen == "tcp" ? "tcp://127.0.0.1:0" : listen) << "}\n"
+      << "coupler: {listen: " << (listen == "tcp" ? transport::TcpAddress{"127.0.0.1", 0}.toString() : listen) << "}\n"
       << "participants:\n"
       << "  DummyCpp: {solver: systole-dummy-cpp, mesh: DummyCpp-Mesh, args: [--scene, '{scene}', "
          "--participant, '{participant}', --check-fixed-point, 'no']}\n"

@@ -57,4 +57,12 @@ UnixAddress UnixAddress::parse(const std::string& text) {
   return address;
 }
 
+MpiPortAddress MpiPortAddress::parse(const std::string& text) {
+  if (!matches(text))
+    throw ConfigError("address '" + text + "' is not an MPI port (expected mpi-port:NAME)");
+  MpiPortAddress address{text.substr(std::char_traits<char>::length(kScheme))};
+  if (address.port.empty()) throw ConfigError("address '" + text + "': no port name (expected mpi-port:NAME)");
+  return address;
+}
+
 } // namespace systole::transport

@@ -5,7 +5,8 @@ namespace systole::transport {
 
 /// A parsed "tcp://HOST:PORT": HOST a name or IPv4 address (letters, digits, '.', '-') or an
 /// IPv6 address in brackets ("tcp://[::1]:7000"; `host` holds it without them), PORT 0..65535.
-/// The one parser of such addresses (scene, adapter, listener). Throws systole::ConfigError
+/// The one parser of such addresses (scene, adapter, listener); UnixAddress and MpiPortAddress
+/// below are the other two forms a coupler listens on. Throws systole::ConfigError
 /// naming the text and what is wrong when malformed.
 struct TcpAddress {
   std::string host;
@@ -25,6 +26,17 @@ struct UnixAddress {
   static bool matches(const std::string& text) { return text.rfind(kScheme, 0) == 0; }
   static UnixAddress parse(const std::string& text);
   std::string toString() const { return kScheme + path; }
+};
+
+/// A parsed "mpi-port:NAME" (an MPI port the coupler opened, MPI_Open_port's name). Throws
+/// systole::ConfigError naming the text when malformed.
+struct MpiPortAddress {
+  std::string port;
+
+  static constexpr const char* kScheme = "mpi-port:";
+  static bool matches(const std::string& text) { return text.rfind(kScheme, 0) == 0; }
+  static MpiPortAddress parse(const std::string& text);
+  std::string toString() const { return kScheme + port; }
 };
 
 } // namespace systole::transport

@@ -306,10 +306,7 @@ std::shared_ptr<MpiPortChannel> connectMpiPort(const std::string& address, Inbox
                                                ChannelOptions options, double timeout,
                                                MPI_Comm group, const std::string& lockPath,
                                                ConnectLock* lock) {
-  const std::string prefix = "mpi-port:";
-  if (address.rfind(prefix, 0) != 0)
-    throw ConfigError("address '" + address + "' is not an MPI port (expected mpi-port:NAME)");
-  const std::string port = address.substr(prefix.size());
+  const std::string port = MpiPortAddress::parse(address).port;
   MpiEngine& engine = MpiEngine::instance();
   const auto start = Inbox::Clock::now();
   int rank = 0;

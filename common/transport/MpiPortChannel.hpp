@@ -6,6 +6,7 @@
 // peer, so the heartbeat watchdog (coupler.peer-timeout) is what detects a crash or a cut link.
 #include "Channel.hpp"
 #include "Inbox.hpp"
+#include "Address.hpp"
 #include "Listener.hpp"
 #include "../protocol/FrameDecoder.hpp"
 
@@ -93,7 +94,7 @@ class MpiPortListener : public Listener {
 public:
   MpiPortListener(Inbox& inbox, ChannelOptions options, int expected);
   ~MpiPortListener() override;
-  std::string address() const override { return "mpi-port:" + port_; }
+  std::string address() const override { return MpiPortAddress{port_}.toString(); }
   void stop() override;
   void expectAnother() override;
 

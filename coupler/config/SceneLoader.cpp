@@ -257,9 +257,10 @@ void loadParticipants(const Settings& participants, Scene& scene) {
 // (a wildcard bind reports 0.0.0.0), cannot be handed to a participant elsewhere.
 bool reachableFromOtherHosts(const std::string& listen) {
   if (listen == "mpi-port" || listen == "unix") return false;
-  const std::string host = listen.substr(6, listen.rfind(':') - 6);
-  return host != "localhost" && host.rfind("127.", 0) != 0 && host != "[::1]" && host != "0.0.0.0" &&
-         host != "[::]";
+  if (!isListenAddress(listen)) return true; // reported already: no second message about it
+  const std::string host = transport::TcpAddress::parse(listen).host; // IPv6 without brackets
+  return host != "localhost" && host.rfind("127.", 0) != 0 && host != "::1" && host != "0.0.0.0" &&
+         host != "::";
 }
 
 // Participants on another host than the coupler's must be told an address they can reach.

@@ -5,6 +5,7 @@
 #include "coupler/io/TimingLog.hpp"
 #include "coupler/io/WatchPoints.hpp"
 #include "coupler/mapping/InterfaceOverlap.hpp"
+#include "coupler/config/ChannelOptions.hpp"
 #include "coupler/mapping/MappingFactory.hpp"
 #include "coupler/scheme/CouplingScheme.hpp"
 #include "common/Error.hpp"
@@ -132,11 +133,7 @@ int Coupler::run() {
 
   transport::Inbox inbox; // before the IoThread, which delivers into it until it is gone
   std::optional<transport::IoThread> socketIo; // tcp and unix
-  transport::ChannelOptions options;
-  options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
-  options.heartbeat = scene_.coupler.heartbeat;
-  options.peerTimeout = scene_.coupler.peerTimeout;
-  options.firstFrameTimeout = scene_.coupler.connectTimeout;
+  const transport::ChannelOptions options = config::channelOptions(scene_.coupler);
   // mpi-port: the rendezvous server first (MPI_Init reads its URI), then the port.
   std::optional<transport::OmpiServer> ompiServer;
   std::unique_ptr<transport::Listener> listenerPtr;
