@@ -118,22 +118,8 @@ Result runIsolated(const Case& c, int repeat) {
   return r;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-  std::string csv = "out/bench/mapping.csv";
-  std::size_t largest = 1000000;
-  int repeat = 5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--csv" && i + 1 < argc) csv = argv[++i];
-    else if (a == "--max" && i + 1 < argc) largest = std::strtoul(argv[++i], nullptr, 10);
-    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else {
-      std::fprintf(stderr, "usage: systole-bench-mapping [--csv FILE] [--max VERTICES] [--repeat N]\n");
-      return 2;
-    }
-  }
+/// The measured cases up to `largest` source vertices.
+std::vector<Case> casesUpTo(std::size_t largest) {
   using M = config::MappingMethod;
   std::vector<Case> cases;
   for (std::size_t n : {1000ul, 10000ul, 100000ul, 1000000ul}) {
@@ -150,7 +136,40 @@ int main(int argc, char** argv) {
     cases.push_back({"rbf-pum", M::RbfPum, 30000, 100000});
     cases.push_back({"rbf-pum/1-thread", M::RbfPum, 30000, 100000, true});
   }
+  return cases;
+}
 
+/// The plot beside the CSV (same name, .png), when the system Python is there.
+void plot(const std::string& csv) {
+  std::string png = csv;
+  if (png.size() > 4 && png.ends_with(".csv")) png.resize(png.size() - 4);
+  png += ".png";
+  const std::string script = std::string(SYSTOLE_SOURCE_DIR) + "/bench/mapping/plot.py";
+  const std::string command = "/usr/bin/python3 '" + script + "' '" + csv + "' '" + png + "'";
+  if (access("/usr/bin/python3", X_OK) != 0) {
+    std::printf("plot skipped: /usr/bin/python3 not found (Debian packages python3, "
+                "python3-matplotlib)\n");
+  } else if (std::system(command.c_str()) != 0) {
+    std::printf("plot failed: %s\n", command.c_str());
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::string csv = "out/bench/mapping.csv";
+  std::size_t largest = 1000000;
+  int repeat = 5;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--csv" && i + 1 < argc) csv = argv[++i];
+    else if (a == "--max" && i + 1 < argc) largest = std::strtoul(argv[++i], nullptr, 10);
+    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else {
+      std::fprintf(stderr, "usage: systole-bench-mapping [--csv FILE] [--max VERTICES] [--repeat N]\n");
+      return 2;
+    }
+  }
   std::ofstream out(csv);
   if (!out) {
     std::fprintf(stderr, "systole-bench-mapping: cannot write %s\n", csv.c_str());
@@ -159,7 +178,7 @@ int main(int argc, char** argv) {
   out << "method,source_vertices,target_vertices,setup_s,map_s,peak_mib,max_error\n";
   std::printf("%-20s %10s %10s %10s %10s %10s %11s\n", "method", "source", "target", "setup_s",
               "map_s", "peak_mib", "max_error");
-  for (const Case& c : cases) {
+  for (const Case& c : casesUpTo(largest)) {
     const Result r = runIsolated(c, c.source >= 1000000 ? std::min(repeat, 3) : repeat);
     if (r.error[0]) {
       std::printf("%-20s %10zu %10zu  failed: %s\n", c.label.c_str(), c.source, c.target, r.error);
@@ -176,17 +195,6 @@ int main(int argc, char** argv) {
   out.close();
   std::printf("wrote %s\n", csv.c_str());
   std::fflush(stdout); // before the plot's own output
-
-  std::string png = csv;
-  if (png.size() > 4 && png.ends_with(".csv")) png.resize(png.size() - 4);
-  png += ".png";
-  const std::string plot = std::string(SYSTOLE_SOURCE_DIR) + "/bench/mapping/plot.py";
-  const std::string command = "/usr/bin/python3 '" + plot + "' '" + csv + "' '" + png + "'";
-  if (access("/usr/bin/python3", X_OK) != 0) {
-    std::printf("plot skipped: /usr/bin/python3 not found (Debian packages python3, "
-                "python3-matplotlib)\n");
-  } else if (std::system(command.c_str()) != 0) {
-    std::printf("plot failed: %s\n", command.c_str());
-  }
+  plot(csv);
   return 0;
 }

@@ -154,12 +154,88 @@ Timing timeSocket(const std::string& kind, std::size_t vertices, int repeat) {
   return t;
 }
 
+namespace {
+
+/// The coupler end of "each rank talks": joins the two ranks' halves in rank order and answers
+/// each rank with its half of the whole, as ParticipantHub does. Returns when both finalized.
+void echoHalves(transport::Inbox& inbox, const std::vector<std::shared_ptr<transport::Channel>>& accepted,
+                const std::size_t (&half)[2]) {
+  // Which accepted channel is rank 0 is decided by connection order: rank 0 connected first.
+  std::map<transport::ChannelId, int> rankOf{{accepted[0]->id(), 0}, {accepted[1]->id(), 1}};
+  int finished = 0;
+  while (finished < 2) {
+    protocol::Advance parts[2];
+    int got = 0;
+    while (got < 2) {
+      transport::Event e = next(inbox);
+      if (e.frame.type == protocol::MessageType::Finalize) {
+        if (++finished == 2) return;
+        continue;
+      }
+      parts[rankOf.at(e.id)] = protocol::decodeAdvance(e.frame);
+      ++got;
+    }
+    protocol::DataBlock whole = std::move(parts[0].data[0]);
+    whole.values.insert(whole.values.end(), parts[1].data[0].values.begin(), parts[1].data[0].values.end());
+    for (int r = 0; r < 2; ++r) {
+      protocol::Step step;
+      step.window = parts[0].window;
+      const std::size_t first = r == 0 ? 0 : 3 * half[0];
+      step.data.push_back(protocol::DataBlock{whole.mesh, whole.data, 3, {}});
+      step.data[0].values.assign(whole.values.begin() + static_cast<std::ptrdiff_t>(first),
+                                 whole.values.begin() + static_cast<std::ptrdiff_t>(first + 3 * half[r]));
+      accepted[r]->send(protocol::encode(step));
+    }
+  }
+}
+
+/// The participant's two ranks of timeTwoRanks and what joins them.
+struct TwoRanks {
+  std::size_t half[2];
+  bool gather;
+  int repeat;
+  transport::Channel* channel[2]; ///< to the coupler (rank 1's is null when rank 0 gathers)
+  transport::Inbox* inbox[2];
+  tcp::socket* raw[2];            ///< gather: rank 1's plain socket to rank 0 and rank 0's end
+  std::barrier<>& sync;           ///< every round starts and ends together with the timer
+
+  /// Rank r's rounds: one exchange each, between the round's two barriers.
+  void run(int r) {
+    protocol::DataBlock mine = block(half[r]);
+    std::vector<double> other(3 * half[1]);
+    for (int k = 0; k < repeat + 1; ++k) {
+      sync.arrive_and_wait(); // start
+      if (gather && r == 1) {
+        asio::write(*raw[1], asio::buffer(mine.values));
+        asio::read(*raw[1], asio::buffer(mine.values));
+      } else {
+        protocol::Advance advance;
+        advance.window = k;
+        advance.data.push_back(mine);
+        if (gather) { // rank 0: its half and rank 1's, one message
+          asio::read(*raw[0], asio::buffer(other));
+          advance.data[0].values.insert(advance.data[0].values.end(), other.begin(), other.end());
+        }
+        channel[r]->send(protocol::encode(advance));
+        protocol::Step step = protocol::decodeStep(next(*inbox[r]).frame);
+        if (gather) {
+          std::memcpy(other.data(), step.data[0].values.data() + 3 * half[0], other.size() * sizeof(double));
+          asio::write(*raw[0], asio::buffer(other));
+        }
+      }
+      sync.arrive_and_wait(); // done
+    }
+    if (r == 0 || !gather) channel[r]->send(protocol::encodeEmpty(protocol::MessageType::Finalize));
+  }
+};
+
+} // namespace
+
 double timeTwoRanks(std::size_t vertices, int repeat, bool gather) {
-  const std::size_t half[2] = {vertices / 2, vertices - vertices / 2};
   transport::ChannelOptions options;
   transport::Inbox couplerInbox, inbox0, inbox1;
   transport::IoThread couplerIo(couplerInbox), io0(inbox0), io1(inbox1);
-  transport::SocketListener listener(couplerIo.context(), "tcp://127.0.0.1:0", couplerInbox, options);
+  transport::SocketListener listener(couplerIo.context(), kLoopback, couplerInbox, options);
   auto c0 = transport::connectSocket(io0.context(), listener.address(), inbox0, options, 10);
   std::shared_ptr<transport::SocketChannel> c1;
   if (!gather) c1 = transport::connectSocket(io1.context(), listener.address(), inbox1, options, 10);
@@ -179,70 +255,12 @@ double timeTwoRanks(std::size_t vertices, int repeat, bool gather) {
     raw0.set_option(tcp::no_delay(true));
     raw1.set_option(tcp::no_delay(true));
   }
-  std::thread coupler;
-  if (gather) {
-    coupler = std::thread([&] { echo(couplerInbox, *accepted[0]); });
-  } else {
-    // Join the two halves in rank order, answer each rank with its half (as ParticipantHub).
-    coupler = std::thread([&] {
-      std::map<transport::ChannelId, int> rankOf{{accepted[0]->id(), 0}, {accepted[1]->id(), 1}};
-      // Which accepted channel is rank 0 is decided by connection order: c0 connected first.
-      int finished = 0;
-      while (finished < 2) {
-        protocol::Advance parts[2];
-        int got = 0;
-        while (got < 2) {
-          transport::Event e = next(couplerInbox);
-          if (e.frame.type == protocol::MessageType::Finalize) {
-            if (++finished == 2) return;
-            continue;
-          }
-          parts[rankOf.at(e.id)] = protocol::decodeAdvance(e.frame);
-          ++got;
-        }
-        protocol::DataBlock whole = std::move(parts[0].data[0]);
-        whole.values.insert(whole.values.end(), parts[1].data[0].values.begin(), parts[1].data[0].values.end());
-        for (int r = 0; r < 2; ++r) {
-          protocol::Step step;
-          step.window = parts[0].window;
-          const std::size_t first = r == 0 ? 0 : 3 * half[0];
-          step.data.push_back(protocol::DataBlock{whole.mesh, whole.data, 3, {}});
-          step.data[0].values.assign(whole.values.begin() + static_cast<std::ptrdiff_t>(first),
-                                     whole.values.begin() + static_cast<std::ptrdiff_t>(first + 3 * half[r]));
-          accepted[r]->send(protocol::encode(step));
-        }
-      }
-    });
-  }
   std::barrier sync(3);
-  auto rank = [&](int r) {
-    protocol::DataBlock mine = block(half[r]);
-    std::vector<double> other(3 * half[1]);
-    for (int k = 0; k < repeat + 1; ++k) {
-      sync.arrive_and_wait(); // start
-      if (gather && r == 1) {
-        asio::write(raw1, asio::buffer(mine.values));
-        asio::read(raw1, asio::buffer(mine.values));
-      } else {
-        protocol::Advance advance;
-        advance.window = k;
-        advance.data.push_back(mine);
-        if (gather) { // rank 0: its half and rank 1's, one message
-          asio::read(raw0, asio::buffer(other));
-          advance.data[0].values.insert(advance.data[0].values.end(), other.begin(), other.end());
-        }
-        (r == 0 ? *c0 : *c1).send(protocol::encode(advance));
-        protocol::Step step = protocol::decodeStep(next(r == 0 ? inbox0 : inbox1).frame);
-        if (gather) {
-          std::memcpy(other.data(), step.data[0].values.data() + 3 * half[0], other.size() * sizeof(double));
-          asio::write(raw0, asio::buffer(other));
-        }
-      }
-      sync.arrive_and_wait(); // done
-    }
-    if (r == 0 || !gather) (r == 0 ? *c0 : *c1).send(protocol::encodeEmpty(protocol::MessageType::Finalize));
-  };
-  std::thread r0(rank, 0), r1(rank, 1);
+  TwoRanks ranks{{vertices / 2, vertices - vertices / 2}, gather, repeat, {c0.get(), c1.get()},
+                 {&inbox0, &inbox1}, {&raw0, &raw1}, sync};
+  std::thread coupler = gather ? std::thread([&] { echo(couplerInbox, *accepted[0]); })
+                               : std::thread([&] { echoHalves(couplerInbox, accepted, ranks.half); });
+  std::thread r0([&] { ranks.run(0); }), r1([&] { ranks.run(1); });
   std::vector<double> times;
   for (int k = 0; k < repeat + 1; ++k) {
     sync.arrive_and_wait();

@@ -107,6 +107,52 @@ double dummiesPerIteration(const std::string& listen) {
   return iterations > 0 ? wall / static_cast<double>(iterations) : 0.0;
 }
 
+/// The MPI rows, from a child job: MPI_Init once per process, and the job needs two ranks.
+void addMpiRows(std::vector<Row>& rows, std::size_t max) {
+  const std::string mpiFile = (fs::temp_directory_path() / "systole-bench-transport-mpi.txt").string();
+  const std::string mpiLog = (fs::temp_directory_path() / "systole-bench-transport-mpi.log").string();
+  const std::string mpirun = "mpirun -np 2 --oversubscribe " + self() + " --mpi-worker " + mpiFile +
+                             " --max " + std::to_string(max) + " > " + mpiLog + " 2>&1";
+  if (std::system(mpirun.c_str()) != 0) {
+    std::fprintf(stderr, "the MPI part failed (its output: %s): %s\n", mpiLog.c_str(), mpirun.c_str());
+    return;
+  }
+  std::ifstream in(mpiFile);
+  Row r{"mpi-port"};
+  while (in >> r.vertices >> r.raw >> r.coupler) rows.push_back(r);
+}
+
+/// Parallel participant (2 ranks) over TCP: "rank 0 gathers" against "each rank talks", the
+/// same exchange; raw_s = the 1-rank coupler exchange of the same size, already in `rows`.
+void addTwoRankRows(std::vector<Row>& rows, std::size_t max) {
+  for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
+    if (n > max) continue;
+    double oneRank = 0.0;
+    for (const auto& r : rows)
+      if (r.transport == "tcp" && r.vertices == n) oneRank = r.coupler;
+    rows.push_back({"2ranks-gather-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), true)});
+    rows.push_back({"2ranks-each-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), false)});
+  }
+}
+
+/// The table on stdout and, with a path, as CSV.
+void report(const std::vector<Row>& rows, const std::string& csvPath) {
+  std::printf("%-18s %9s %12s %12s %7s %12s\n", "transport", "vertices", "raw [s]", "coupler [s]",
+              "ratio", "MB/s coupler");
+  std::ofstream csv;
+  if (!csvPath.empty()) {
+    csv.open(csvPath);
+    csv << "transport,vertices,raw_s,coupler_s,ratio\n";
+  }
+  for (const auto& r : rows) {
+    const double ratio = r.raw > 0 ? r.coupler / r.raw : 0.0;
+    const double mbps = r.coupler > 0 ? 2.0 * 24.0 * static_cast<double>(r.vertices) / r.coupler / 1e6 : 0.0;
+    std::printf("%-18s %9zu %12.4g %12.4g %7.2f %12.1f\n", r.transport.c_str(), r.vertices, r.raw,
+                r.coupler, ratio, mbps);
+    if (csv) csv << r.transport << ',' << r.vertices << ',' << r.raw << ',' << r.coupler << ',' << ratio << '\n';
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -131,44 +177,11 @@ int main(int argc, char** argv) {
       const bench::Timing t = bench::timeSocket(kind, n, repeatFor(n));
       rows.push_back({kind, n, t.raw, t.coupler});
     }
-  const std::string mpiFile = (fs::temp_directory_path() / "systole-bench-transport-mpi.txt").string();
-  const std::string mpiLog = (fs::temp_directory_path() / "systole-bench-transport-mpi.log").string();
-  const std::string mpirun = "mpirun -np 2 --oversubscribe " + self() + " --mpi-worker " + mpiFile +
-                             " --max " + std::to_string(max) + " > " + mpiLog + " 2>&1";
-  if (std::system(mpirun.c_str()) == 0) {
-    std::ifstream in(mpiFile);
-    Row r{"mpi-port"};
-    while (in >> r.vertices >> r.raw >> r.coupler) rows.push_back(r);
-  } else {
-    std::fprintf(stderr, "the MPI part failed (its output: %s): %s\n", mpiLog.c_str(), mpirun.c_str());
-  }
-  // Parallel participant (2 ranks) over TCP: "rank 0 gathers" against "each rank talks", the
-  // same exchange; raw_s = the 1-rank coupler exchange of the same size measured above.
-  for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
-    if (n > max) continue;
-    double oneRank = 0.0;
-    for (const auto& r : rows)
-      if (r.transport == "tcp" && r.vertices == n) oneRank = r.coupler;
-    rows.push_back({"2ranks-gather-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), true)});
-    rows.push_back({"2ranks-each-tcp", n, oneRank, bench::timeTwoRanks(n, repeatFor(n), false)});
-  }
+  addMpiRows(rows, max);
+  addTwoRankRows(rows, max);
   const double reference = 0.21e-3; // reference library, solver dummies, per iteration
   for (const std::string listen : {"tcp", "unix", "mpi-port"})
     rows.push_back({"dummies-" + listen, 10, reference, dummiesPerIteration(listen)});
-
-  std::printf("%-18s %9s %12s %12s %7s %12s\n", "transport", "vertices", "raw [s]", "coupler [s]",
-              "ratio", "MB/s coupler");
-  std::ofstream csv;
-  if (!csvPath.empty()) {
-    csv.open(csvPath);
-    csv << "transport,vertices,raw_s,coupler_s,ratio\n";
-  }
-  for (const auto& r : rows) {
-    const double ratio = r.raw > 0 ? r.coupler / r.raw : 0.0;
-    const double mbps = r.coupler > 0 ? 2.0 * 24.0 * static_cast<double>(r.vertices) / r.coupler / 1e6 : 0.0;
-    std::printf("%-18s %9zu %12.4g %12.4g %7.2f %12.1f\n", r.transport.c_str(), r.vertices, r.raw,
-                r.coupler, ratio, mbps);
-    if (csv) csv << r.transport << ',' << r.vertices << ',' << r.raw << ',' << r.coupler << ',' << ratio << '\n';
-  }
+  report(rows, csvPath);
   return 0;
 }

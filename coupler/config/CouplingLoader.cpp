@@ -128,13 +128,9 @@ void loadDimension(const Settings& e, const Settings& data, ExchangeSettings& ou
   }
 }
 
-// `mapping:` (a method name, or a block) and `convert:` of one exchange; needs x.data and
-// x.dimension. Defaults: MappingSettings in Scene.hpp.
-void loadMapping(const Settings& e, ExchangeSettings& x) {
-  const std::vector<std::string> methods = {"nearest-neighbor", "nearest-projection", "rbf-global",
-                                            "rbf-pum"};
-  const std::vector<std::string> bases = {"thin-plate-spline", "gaussian", "inverse-multiquadric",
-                                          "wendland-c2",       "wendland-c4", "wendland-c6"};
+// `convert:` of one exchange: what the reader reads; needs x.data and x.dimension. Returns
+// whether the exchange converts a pressure to forces.
+bool loadConversion(const Settings& e, ExchangeSettings& x) {
   const Settings convert = e.child("convert");
   const bool toForce = convert.choice({"none", "pressure-to-force"}, "none") == "pressure-to-force";
   x.convert = toForce ? DataConversion::PressureToForce : DataConversion::None;
@@ -144,6 +140,72 @@ void loadMapping(const Settings& e, ExchangeSettings& x) {
     convert.error("converts a scalar pressure, but '" + x.data + "' has dimension " +
                   std::to_string(x.dimension) + "; exchange the pressure (dimension 1)");
   }
+  return toForce;
+}
+
+// A key of the mapping block that does not apply to its method: reported, unless the method
+// itself is misspelled (`methodKnown` false: then it is unknown what applies).
+void onlyFor(const Settings& key, bool applies, bool methodKnown, const std::string& what) {
+  if (key.present() && !applies && methodKnown) key.error("applies only to " + what);
+}
+
+// The RBF keys of a `mapping:` block (basis, shape-parameter, support-radius, polynomial,
+// cluster-size, overlap), each refused where `method` does not use it.
+void loadRbfKeys(const Settings& mapping, const std::string& method, bool methodKnown,
+                 MappingSettings& out) {
+  const std::vector<std::string> bases = {"thin-plate-spline", "gaussian", "inverse-multiquadric",
+                                          "wendland-c2",       "wendland-c4", "wendland-c6"};
+  const bool rbf = method == "rbf-global" || method == "rbf-pum";
+  const Settings basisNode = mapping.child("basis");
+  onlyFor(basisNode, rbf, methodKnown, "method: rbf-global or rbf-pum");
+  const std::string basis =
+      basisNode.present() ? basisNode.choice(bases, "") : std::string("thin-plate-spline");
+  if (const auto at = std::find(bases.begin(), bases.end(), basis); at != bases.end())
+    out.basis = static_cast<RbfBasis>(at - bases.begin());
+  const bool basisKnown = rbf && std::find(bases.begin(), bases.end(), basis) != bases.end();
+  const bool shaped = basis == "gaussian" || basis == "inverse-multiquadric";
+  const bool compact = basis.rfind("wendland-", 0) == 0;
+
+  const Settings shape = mapping.child("shape-parameter");
+  onlyFor(shape, rbf && (shaped || !basisKnown), methodKnown,
+          "method: rbf-global or rbf-pum with basis: gaussian or inverse-multiquadric");
+  out.shapeParameter = shape.number(out.shapeParameter, Range::positive());
+  if (basisKnown && shaped && !shape.present()) {
+    mapping.error("missing required key 'shape-parameter' (e in [1/m] of basis: " + basis +
+                  "; about 1 / (a few mesh spacings))");
+  }
+  const Settings radius = mapping.child("support-radius");
+  onlyFor(radius, rbf && (compact || !basisKnown), methodKnown,
+          "method: rbf-global or rbf-pum with basis: wendland-c2, wendland-c4 or wendland-c6");
+  out.supportRadius = radius.number(out.supportRadius, Range::positive());
+  if (basisKnown && compact && !radius.present()) {
+    mapping.error("missing required key 'support-radius' ([m] of basis: " + basis +
+                  "; several mesh spacings)");
+  }
+
+  const Settings polynomial = mapping.child("polynomial");
+  onlyFor(polynomial, rbf, methodKnown, "method: rbf-global or rbf-pum");
+  const std::string p = polynomial.choice({"none", "linear"}, "linear");
+  out.polynomial = p == "none" ? RbfPolynomial::None : RbfPolynomial::Linear;
+  if (rbf && p == "none" && basis == "thin-plate-spline") {
+    polynomial.error("basis: thin-plate-spline needs polynomial: linear (it is only conditionally "
+                     "positive definite); drop polynomial: or pick another basis");
+  }
+
+  const Settings clusterSize = mapping.child("cluster-size");
+  onlyFor(clusterSize, method == "rbf-pum", methodKnown, "method: rbf-pum");
+  out.clusterSize = clusterSize.integer(out.clusterSize, Range::atLeast(5));
+  const Settings overlap = mapping.child("overlap");
+  onlyFor(overlap, method == "rbf-pum", methodKnown, "method: rbf-pum");
+  out.overlap = overlap.number(out.overlap, Range{0.0, 0.9, true});
+}
+
+// `mapping:` (a method name, or a block) and `convert:` of one exchange; needs x.data and
+// x.dimension. Defaults: MappingSettings in Scene.hpp.
+void loadMapping(const Settings& e, ExchangeSettings& x) {
+  const std::vector<std::string> methods = {"nearest-neighbor", "nearest-projection", "rbf-global",
+                                            "rbf-pum"};
+  const bool toForce = loadConversion(e, x);
   MappingSettings& out = x.mappingSettings;
   const bool total = toForce || x.data == "Force";
   out.constraint = total ? MappingConstraint::Conservative : MappingConstraint::Consistent;
@@ -161,12 +223,6 @@ void loadMapping(const Settings& e, ExchangeSettings& x) {
       methodNode.present() ? methodNode.choice(methods, "") : std::string("nearest-neighbor");
   const auto methodAt = std::find(methods.begin(), methods.end(), method);
   if (methodAt != methods.end()) x.mapping = static_cast<MappingMethod>(methodAt - methods.begin());
-  const bool rbf = method == "rbf-global" || method == "rbf-pum";
-  // A key that does not apply: reported, unless the method itself is misspelled (then it is
-  // unknown what applies).
-  const auto onlyFor = [&](const Settings& key, bool applies, const std::string& what) {
-    if (key.present() && !applies && methodAt != methods.end()) key.error("applies only to " + what);
-  };
 
   const Settings constraint = mapping.child("constraint");
   const std::string c = constraint.choice({"consistent", "conservative", "scaled-consistent"}, "");
@@ -177,49 +233,7 @@ void loadMapping(const Settings& e, ExchangeSettings& x) {
     constraint.error("must be conservative with convert: pressure-to-force (nodal forces are "
                      "totals); drop constraint: or set it to conservative");
   }
-
-  const Settings basisNode = mapping.child("basis");
-  onlyFor(basisNode, rbf, "method: rbf-global or rbf-pum");
-  const std::string basis =
-      basisNode.present() ? basisNode.choice(bases, "") : std::string("thin-plate-spline");
-  if (const auto at = std::find(bases.begin(), bases.end(), basis); at != bases.end())
-    out.basis = static_cast<RbfBasis>(at - bases.begin());
-  const bool basisKnown = rbf && std::find(bases.begin(), bases.end(), basis) != bases.end();
-  const bool shaped = basis == "gaussian" || basis == "inverse-multiquadric";
-  const bool compact = basis.rfind("wendland-", 0) == 0;
-
-  const Settings shape = mapping.child("shape-parameter");
-  onlyFor(shape, rbf && (shaped || !basisKnown),
-          "method: rbf-global or rbf-pum with basis: gaussian or inverse-multiquadric");
-  out.shapeParameter = shape.number(out.shapeParameter, Range::positive());
-  if (basisKnown && shaped && !shape.present()) {
-    mapping.error("missing required key 'shape-parameter' (e in [1/m] of basis: " + basis +
-                  "; about 1 / (a few mesh spacings))");
-  }
-  const Settings radius = mapping.child("support-radius");
-  onlyFor(radius, rbf && (compact || !basisKnown),
-          "method: rbf-global or rbf-pum with basis: wendland-c2, wendland-c4 or wendland-c6");
-  out.supportRadius = radius.number(out.supportRadius, Range::positive());
-  if (basisKnown && compact && !radius.present()) {
-    mapping.error("missing required key 'support-radius' ([m] of basis: " + basis +
-                  "; several mesh spacings)");
-  }
-
-  const Settings polynomial = mapping.child("polynomial");
-  onlyFor(polynomial, rbf, "method: rbf-global or rbf-pum");
-  const std::string p = polynomial.choice({"none", "linear"}, "linear");
-  out.polynomial = p == "none" ? RbfPolynomial::None : RbfPolynomial::Linear;
-  if (rbf && p == "none" && basis == "thin-plate-spline") {
-    polynomial.error("basis: thin-plate-spline needs polynomial: linear (it is only conditionally "
-                     "positive definite); drop polynomial: or pick another basis");
-  }
-
-  const Settings clusterSize = mapping.child("cluster-size");
-  onlyFor(clusterSize, method == "rbf-pum", "method: rbf-pum");
-  out.clusterSize = clusterSize.integer(out.clusterSize, Range::atLeast(5));
-  const Settings overlap = mapping.child("overlap");
-  onlyFor(overlap, method == "rbf-pum", "method: rbf-pum");
-  out.overlap = overlap.number(out.overlap, Range{0.0, 0.9, true});
+  loadRbfKeys(mapping, method, methodAt != methods.end(), out);
   mapping.finish();
 }
 

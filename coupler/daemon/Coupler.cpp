@@ -177,26 +177,7 @@ int Coupler::run() {
   ParticipantHub hub(scene_, token_, inbox, &listener);
   try {
     hub.gather(scene_.coupler.connectTimeout);
-    auto data = buildData(scene_, hub);
-    std::map<std::string, const mesh::Mesh*> meshes;
-    for (const auto& [name, p] : scene_.participants)
-      for (const auto& m : p.meshes) meshes[m] = &hub.mesh(m);
-    io::IterationLog iterations(outDir + "/iterations.csv");
-    io::TimingLog timing(outDir + "/timing.csv", !config::isSerial(scene_.coupling.scheme));
-    io::WatchPoints watch(scene_.output, outDir, data, meshes);
-    Reporter reporter(iterations, timing, watch, scene_.output.every);
-    const long unconverged = scheme::makeScheme(scene_, data, hub, reporter)->run();
-    hub.finish(scene_.coupler.peerTimeout);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    printTiming(timing);
-    std::printf("@systole summary windows=%ld iterations=%ld unconverged=%ld wall=%.3f\n",
-                scene_.time.windows, reporter.totalIterations, unconverged, wall);
-    std::fflush(stdout);
-    log::info("done: ", scene_.time.windows, " windows, ", reporter.totalIterations,
-              " iterations (", static_cast<double>(reporter.totalIterations) / scene_.time.windows,
-              " per window), ", unconverged, " unconverged, ", wall, " s; outputs in ", outDir);
-    log::info(timing.split());
+    couple(hub, outDir, start);
     listener.stop();
     return 0;
   } catch (const Error& e) {
@@ -207,6 +188,30 @@ int Coupler::run() {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     return 1;
   }
+}
+
+void Coupler::couple(ParticipantHub& hub, const std::string& outDir,
+                     std::chrono::steady_clock::time_point start) {
+  auto data = buildData(scene_, hub);
+  std::map<std::string, const mesh::Mesh*> meshes;
+  for (const auto& [name, p] : scene_.participants)
+    for (const auto& m : p.meshes) meshes[m] = &hub.mesh(m);
+  io::IterationLog iterations(outDir + "/iterations.csv");
+  io::TimingLog timing(outDir + "/timing.csv", !config::isSerial(scene_.coupling.scheme));
+  io::WatchPoints watch(scene_.output, outDir, data, meshes);
+  Reporter reporter(iterations, timing, watch, scene_.output.every);
+  const long unconverged = scheme::makeScheme(scene_, data, hub, reporter)->run();
+  hub.finish(scene_.coupler.peerTimeout);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  printTiming(timing);
+  std::printf("@systole summary windows=%ld iterations=%ld unconverged=%ld wall=%.3f\n",
+              scene_.time.windows, reporter.totalIterations, unconverged, wall);
+  std::fflush(stdout);
+  log::info("done: ", scene_.time.windows, " windows, ", reporter.totalIterations,
+            " iterations (", static_cast<double>(reporter.totalIterations) / scene_.time.windows,
+            " per window), ", unconverged, " unconverged, ", wall, " s; outputs in ", outDir);
+  log::info(timing.split());
 }
 
 } // namespace systole::daemon

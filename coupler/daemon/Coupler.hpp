@@ -3,9 +3,12 @@
 // run the scheme, write outputs, finish or abort everyone. Exit codes: 0 success, 1 run failure.
 #include "coupler/config/Scene.hpp"
 
+#include <chrono>
 #include <string>
 
 namespace systole::daemon {
+
+class ParticipantHub;
 
 class Coupler {
 public:
@@ -16,6 +19,11 @@ public:
   int run();
 
 private:
+  /// After every participant initialized: data and mappings, the scheme's windows, the outputs,
+  /// every participant's finalize(), the summary. Throws Error when the run fails.
+  void couple(ParticipantHub& hub, const std::string& outDir,
+              std::chrono::steady_clock::time_point start);
+
   const config::Scene& scene_;
   std::string token_;
 };

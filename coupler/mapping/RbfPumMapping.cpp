@@ -88,58 +88,23 @@ Cover coverVertices(const mesh::Mesh& from, const mesh::VertexIndex& index, doub
   return cover;
 }
 
-} // namespace
+/// The partition-of-unity weights of one chunk of `to` vertices, in `to` order.
+struct WeightChunk {
+  std::vector<std::uint32_t> count, cluster; ///< entries per vertex; entries in order
+  std::vector<double> weight;
+};
 
-RbfPumMapping::RbfPumMapping(config::MappingConstraint constraint, const RadialBasis& basis,
-                             bool polynomial, std::size_t clusterSize, double overlap)
-    : Mapping(constraint), basis_(basis), polynomial_(polynomial), clusterSize_(clusterSize),
-      overlap_(overlap) {}
-
-std::string RbfPumMapping::name() const { return "rbf-pum"; }
-
-double RbfPumMapping::meanCoverage() const {
-  const std::size_t n = entryStart_.empty() ? 0 : entryStart_.size() - 1;
-  return n == 0 ? 0.0 : static_cast<double>(entryCluster_.size()) / static_cast<double>(n);
-}
-
-void RbfPumMapping::computeImpl(const mesh::Mesh& from, const mesh::Mesh& to) {
-  Cover cover;
-  {
-    const mesh::VertexIndex index(from);
-    const double radius = typicalRadius(from, index, clusterSize_);
-    cover = coverVertices(from, index, radius, clusterSize_, overlap_);
-  }
-  const std::size_t clusters = cover.members.size();
-
-  // Local systems, factorized in parallel into one arena.
-  std::vector<std::size_t> arenaStart(clusters + 1, 0);
-  for (std::size_t c = 0; c < clusters; ++c)
-    arenaStart[c + 1] = arenaStart[c] + RbfSystem::capacity(cover.members[c].size());
-  factors_ = mesh::LargeArray<double>(arenaStart.back());
-  clusters_.clear();
-  clusters_.resize(clusters);
-  parallelFor(clusters, 8, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c)
-      clusters_[c] = std::make_unique<RbfSystem>(basis_, polynomial_, from,
-                                                 std::move(cover.members[c]),
-                                                 factors_.data() + arenaStart[c]);
-  });
-  coefficientStart_.assign(1, 0);
-  for (const auto& s : clusters_) coefficientStart_.push_back(coefficientStart_.back() + s->size());
-
-  // Weights at every `to` vertex, chunk by chunk (in `to` order), then W as one flat array.
+/// The clusters reaching every `to` vertex and their normalized weights, chunk by chunk in
+/// parallel; a vertex no cluster reaches takes the nearest cluster alone.
+std::vector<WeightChunk> weighTargets(const mesh::Mesh& from, const mesh::Mesh& to, const Cover& cover) {
   const mesh::VertexIndex centreIndex(cover.centres, from.name + " cluster centres");
   const double reach = *std::max_element(cover.reach.begin(), cover.reach.end());
   const std::size_t m = to.vertexCount(), chunks = parallelChunks(m, 1024);
-  struct Chunk {
-    std::vector<std::uint32_t> count, cluster; // entries per vertex; entries in order
-    std::vector<double> weight;
-  };
-  std::vector<Chunk> parts(chunks);
+  std::vector<WeightChunk> parts(chunks);
   parallelFor(chunks, 1, [&](std::size_t cBegin, std::size_t cEnd) {
     std::vector<std::size_t> found;
     for (std::size_t chunk = cBegin; chunk < cEnd; ++chunk) {
-      Chunk& part = parts[chunk];
+      WeightChunk& part = parts[chunk];
       for (std::size_t t = m * chunk / chunks; t < m * (chunk + 1) / chunks; ++t) {
         const double* x = to.vertex(t);
         centreIndex.within(x, reach, found);
@@ -163,13 +128,42 @@ void RbfPumMapping::computeImpl(const mesh::Mesh& from, const mesh::Mesh& to) {
       }
     }
   });
+  return parts;
+}
+
+} // namespace
+
+RbfPumMapping::RbfPumMapping(config::MappingConstraint constraint, const RadialBasis& basis,
+                             bool polynomial, std::size_t clusterSize, double overlap)
+    : Mapping(constraint), basis_(basis), polynomial_(polynomial), clusterSize_(clusterSize),
+      overlap_(overlap) {}
+
+std::string RbfPumMapping::name() const { return "rbf-pum"; }
+
+double RbfPumMapping::meanCoverage() const {
+  const std::size_t n = entryStart_.empty() ? 0 : entryStart_.size() - 1;
+  return n == 0 ? 0.0 : static_cast<double>(entryCluster_.size()) / static_cast<double>(n);
+}
+
+void RbfPumMapping::computeImpl(const mesh::Mesh& from, const mesh::Mesh& to) {
+  Cover cover;
+  {
+    const mesh::VertexIndex index(from);
+    const double radius = typicalRadius(from, index, clusterSize_);
+    cover = coverVertices(from, index, radius, clusterSize_, overlap_);
+  }
+  factorizeClusters(from, cover.members);
+  std::vector<WeightChunk> parts = weighTargets(from, to, cover);
+
+  // W as one flat array, in `to` order.
+  const std::size_t m = to.vertexCount();
   entryStart_.assign(1, 0);
   entryStart_.reserve(m + 1);
   entryCluster_.clear();
   entryValues_.clear();
   std::vector<double> entryWeight;
   std::size_t valueCount = 0;
-  for (const Chunk& part : parts) {
+  for (const WeightChunk& part : parts) {
     for (std::size_t e = 0; e < part.cluster.size(); ++e) {
       entryCluster_.push_back(part.cluster[e]);
       entryValues_.push_back(valueCount);
@@ -186,6 +180,25 @@ void RbfPumMapping::computeImpl(const mesh::Mesh& from, const mesh::Mesh& to) {
         clusters_[entryCluster_[e]]->evaluationRow(to.vertex(t), entryWeight[e],
                                                    &values_[entryValues_[e]]);
   });
+}
+
+void RbfPumMapping::factorizeClusters(const mesh::Mesh& from,
+                                      std::vector<std::vector<std::uint32_t>>& members) {
+  // Local systems, factorized in parallel into one arena.
+  const std::size_t clusters = members.size();
+  std::vector<std::size_t> arenaStart(clusters + 1, 0);
+  for (std::size_t c = 0; c < clusters; ++c)
+    arenaStart[c + 1] = arenaStart[c] + RbfSystem::capacity(members[c].size());
+  factors_ = mesh::LargeArray<double>(arenaStart.back());
+  clusters_.clear();
+  clusters_.resize(clusters);
+  parallelFor(clusters, 8, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+      clusters_[c] = std::make_unique<RbfSystem>(basis_, polynomial_, from, std::move(members[c]),
+                                                 factors_.data() + arenaStart[c]);
+  });
+  coefficientStart_.assign(1, 0);
+  for (const auto& s : clusters_) coefficientStart_.push_back(coefficientStart_.back() + s->size());
 }
 
 void RbfPumMapping::mapConsistent(std::span<const double> in, std::span<double> out,

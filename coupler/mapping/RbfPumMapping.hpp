@@ -53,6 +53,9 @@ protected:
                        int dimension) const override;
 
 private:
+  /// One RbfSystem per cluster of `members` (moved from), all in the arena factors_.
+  void factorizeClusters(const mesh::Mesh& from, std::vector<std::vector<std::uint32_t>>& members);
+
   RadialBasis basis_;
   bool polynomial_;
   std::size_t clusterSize_;

@@ -20,6 +20,19 @@ RbfSystem::RbfSystem(const RadialBasis& basis, bool polynomial, const mesh::Mesh
                      std::vector<std::uint32_t> ids, double* storage)
     : basis_(basis), polynomial_(polynomial), ids_(std::move(ids)) {
   assert(!ids_.empty());
+  takePoints(basis, mesh);
+  const auto n = static_cast<Eigen::Index>(size());
+  if (!storage) {
+    own_ = mesh::LargeArray<double>(capacity(ids_.size()));
+    storage = own_.data();
+  }
+  factor_ = storage;
+  Eigen::Map<Eigen::MatrixXd> matrix(storage, n, n);
+  assemble(matrix);
+  factorize(matrix, mesh);
+}
+
+void RbfSystem::takePoints(const RadialBasis& basis, const mesh::Mesh& mesh) {
   const std::size_t m = ids_.size();
   points_.resize(3 * m);
   centre_.setZero();
@@ -39,23 +52,19 @@ RbfSystem::RbfSystem(const RadialBasis& basis, bool polynomial, const mesh::Mesh
   covariance /= static_cast<double>(m);
   // Scale-free thin-plate spline: work in units of the point set's radius.
   basis_ = basis.scaled(std::sqrt(radius2));
-  if (polynomial_) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-    const double largest = std::max(eigen.eigenvalues()(2), 0.0);
-    for (int k = 2; k >= 0; --k) {
-      const double variance = eigen.eigenvalues()(k);
-      if (variance > kFlat * kFlat * largest && variance > 0)
-        axes_.push_back(eigen.eigenvectors().col(k) / std::sqrt(variance));
-    }
+  if (!polynomial_) return;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const double largest = std::max(eigen.eigenvalues()(2), 0.0);
+  for (int k = 2; k >= 0; --k) {
+    const double variance = eigen.eigenvalues()(k);
+    if (variance > kFlat * kFlat * largest && variance > 0)
+      axes_.push_back(eigen.eigenvectors().col(k) / std::sqrt(variance));
   }
+}
 
+void RbfSystem::assemble(Eigen::Map<Eigen::MatrixXd>& matrix) const {
+  const std::size_t m = ids_.size();
   const auto n = static_cast<Eigen::Index>(size());
-  if (!storage) {
-    own_ = mesh::LargeArray<double>(capacity(m));
-    storage = own_.data();
-  }
-  factor_ = storage;
-  Eigen::Map<Eigen::MatrixXd> matrix(storage, n, n);
   for (std::size_t i = 0; i < m; ++i) {
     const double* xi = &points_[3 * i];
     for (std::size_t j = 0; j <= i; ++j) {
@@ -73,6 +82,10 @@ RbfSystem::RbfSystem(const RadialBasis& basis, bool polynomial, const mesh::Mesh
     }
   }
   if (polynomial_) matrix.bottomRightCorner(n - m, n - m).setZero();
+}
+
+void RbfSystem::factorize(Eigen::Map<Eigen::MatrixXd>& matrix, const mesh::Mesh& mesh) {
+  const auto n = static_cast<Eigen::Index>(size());
   // In-place factorizations (Eigen's Ref decompositions overwrite `matrix`); Cholesky when it
   // applies, else LU with partial pivoting (the saddle-point system is indefinite).
   double rcond = 0;
@@ -91,17 +104,14 @@ RbfSystem::RbfSystem(const RadialBasis& basis, bool polynomial, const mesh::Mesh
     permutation_.assign(static_cast<std::size_t>(n), 0);
     for (Eigen::Index i = 0; i < n; ++i) permutation_[static_cast<std::size_t>(p(i))] = static_cast<int>(i);
   }
-  {
-    if (!(rcond > 1e-15)) {
-      std::ostringstream out;
-      out << "the " << basis_.name() << " RBF system on " << m << " vertices of mesh " << mesh.name
-          << " around (" << centre_.x() << ", " << centre_.y() << ", " << centre_.z()
-          << ") is singular to working precision (reciprocal condition number " << rcond
-          << "); use a larger shape-parameter or a smaller support-radius (a flatter basis is "
-             "worse conditioned), or basis: thin-plate-spline";
-      throw DataError(out.str());
-    }
-  }
+  if (rcond > 1e-15) return;
+  std::ostringstream out;
+  out << "the " << basis_.name() << " RBF system on " << ids_.size() << " vertices of mesh "
+      << mesh.name << " around (" << centre_.x() << ", " << centre_.y() << ", " << centre_.z()
+      << ") is singular to working precision (reciprocal condition number " << rcond
+      << "); use a larger shape-parameter or a smaller support-radius (a flatter basis is "
+         "worse conditioned), or basis: thin-plate-spline";
+  throw DataError(out.str());
 }
 
 void RbfSystem::evaluationRow(const double* x, double weight, double* row) const {

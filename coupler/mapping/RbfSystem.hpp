@@ -52,6 +52,13 @@ public:
   void solve(Eigen::Ref<Eigen::MatrixXd> rhs) const;
 
 private:
+  /// Copies the points of `mesh`, finds their centre and principal axes, scales the basis.
+  void takePoints(const RadialBasis& basis, const mesh::Mesh& mesh);
+  /// Fills the system matrix (n x n, column-major) into `matrix`.
+  void assemble(Eigen::Map<Eigen::MatrixXd>& matrix) const;
+  /// Factorizes `matrix` in place; throws DataError naming `mesh` when it is singular.
+  void factorize(Eigen::Map<Eigen::MatrixXd>& matrix, const mesh::Mesh& mesh);
+
   RadialBasis basis_;
   bool polynomial_;
   std::vector<std::uint32_t> ids_;
