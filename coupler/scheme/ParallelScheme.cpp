@@ -2,7 +2,6 @@
 
 #include "SerialScheme.hpp"
 #include "StepBuilder.hpp"
-#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 
 namespace systole::scheme {
@@ -52,16 +51,9 @@ long ParallelScheme::run() {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      timer_.iterationDone();
-      if (control_) {
-        Stopwatch convergence(timer_.convergenceSeconds());
-        converged = control_->measure(iteration, report, reference);
-      }
-      if (!implicit_ || converged || iteration >= maxIterations) break;
-      {
-        Stopwatch acceleration(timer_.accelerationSeconds());
-        control_->accelerate(all);
-      }
+      if (finishIteration(control_ ? &*control_ : nullptr, timer_, iteration, maxIterations, report,
+                          reference, all, converged))
+        break;
       sendAll(StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,

@@ -1,7 +1,6 @@
 #include "SerialScheme.hpp"
 
 #include "StepBuilder.hpp"
-#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 
@@ -65,16 +64,9 @@ long SerialScheme::run() {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      timer_.iterationDone();
-      if (control_) {
-        Stopwatch convergence(timer_.convergenceSeconds());
-        converged = control_->measure(iteration, report, reference);
-      }
-      if (!implicit_ || converged || iteration >= maxIterations) break;
-      {
-        Stopwatch acceleration(timer_.accelerationSeconds());
-        control_->accelerate(secondsData);
-      }
+      if (finishIteration(control_ ? &*control_ : nullptr, timer_, iteration, maxIterations, report,
+                          reference, secondsData, converged))
+        break;
       send(first_, StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,

@@ -54,6 +54,22 @@ void reportUnconverged(const config::Scene& scene, long window, long maxIteratio
                        "windows are not logged, iterations.csv and the run's summary count them");
 }
 
+bool finishIteration(ImplicitControl* control, WindowTimer& timer, long iteration, long maxIterations,
+                     WindowReport& report,
+                     const std::function<const Eigen::VectorXd&(std::size_t)>& reference,
+                     const std::vector<std::size_t>& passOn, bool& converged) {
+  timer.iterationDone();
+  if (!control) return true; // explicit: one pass per window
+  {
+    Stopwatch convergence(timer.convergenceSeconds());
+    converged = control->measure(iteration, report, reference);
+  }
+  if (converged || iteration >= maxIterations) return true;
+  Stopwatch acceleration(timer.accelerationSeconds());
+  control->accelerate(passOn);
+  return false;
+}
+
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,
                WindowReport& report, WindowObserver& observer, long window, long iterations,
                bool converged, long maxIterations, WindowTimer& timer, long unconverged) {

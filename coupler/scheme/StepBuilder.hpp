@@ -25,6 +25,16 @@ void acceptAdvance(std::vector<CouplingData>& data, const std::string& participa
 /// iterations.csv and the run's summary count them all.
 inline constexpr long kLoggedUnconverged = 3;
 void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier);
+/// Closes iteration `iteration` (1-based) the same way in every scheme, once every participant's
+/// Advance is in: times it, measures convergence against `reference` (ImplicitControl::measure)
+/// and returns true when the window is over (explicit schemes, `control` null: after one
+/// iteration; implicit: converged, or max-iterations reached). Otherwise accelerates the data for
+/// the next iteration (`passOn` as in ImplicitControl::accelerate) and returns false.
+/// `converged` is set when the window converged.
+bool finishIteration(ImplicitControl* control, WindowTimer& timer, long iteration, long maxIterations,
+                     WindowReport& report,
+                     const std::function<const Eigen::VectorXd&(std::size_t)>& reference,
+                     const std::vector<std::size_t>& passOn, bool& converged);
 /// Ends a window the same way in every scheme: unconverged handling, acceleration bookkeeping
 /// (`control` may be null for explicit schemes; timed as acceleration), the next window starting
 /// from the converged values (not from a relaxed guess; coupling.predictor: linear extrapolates
