@@ -1,11 +1,11 @@
 // timing.csv and the coupler's summary split, from reports with known numbers.
 #include "coupler/io/TimingLog.hpp"
+#include "common/Error.hpp"
+#include "../../support/Csv.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace systole;
 
@@ -27,13 +27,6 @@ scheme::WindowReport report(long window, long iterations, double wall, std::vect
   return r;
 }
 
-std::string text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream all;
-  all << in.rdbuf();
-  return all.str();
-}
-
 } // namespace
 
 TEST_CASE("timing.csv has a row per window and the summary splits the totals", "[io][timing]") {
@@ -53,7 +46,7 @@ TEST_CASE("timing.csv has a row per window and the summary splits the totals", "
           "acceleration 0.025 s (0.0125 s/window, 1 %), convergence 0.01 s (0.005 s/window, 0 %), "
           "waiting/transfer 0.16 s (0.08 s/window, 6 %)");
   }
-  CHECK(text(path) ==
+  CHECK(test::readText(path) ==
         "window,iterations,wall_s,solve_Fluid_s,solve_Solid_s,mapping_s,acceleration_s,"
         "convergence_s,waiting_s\n"
         "1,3,1,0.6,0.3,0.02,0.01,0.004,0.064\n"
@@ -64,4 +57,10 @@ TEST_CASE("timing.csv has a row per window and the summary splits the totals", "
              Catch::EndsWith("waiting/transfer 0.1 s (0.1 s/window, 10 %) (parallel scheme: the "
                              "solves overlap, so the shares may add up to more than 100 %)"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("timing.csv refuses a path it cannot write, naming it", "[io][timing]") {
+  const std::string path = "/nonexistent-systole-dir/timing.csv";
+  CHECK_THROWS_AS(io::TimingLog(path, false), Error);
+  CHECK_THROWS_WITH(io::TimingLog(path, false), Catch::StartsWith("cannot write " + path));
 }
