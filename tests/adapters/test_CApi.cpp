@@ -4,47 +4,20 @@
 // Participant.hpp, through C.
 #include "systole/Participant.hpp"
 #include "common/protocol/Messages.hpp"
-#include "common/transport/IoThread.hpp"
-#include "common/transport/SocketChannel.hpp"
 #include "coupler/config/SceneLoader.hpp"
-#include "coupler/daemon/ParticipantHub.hpp"
+#include "../support/LoopbackHub.hpp"
+#include "support/FluidSolidScene.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <thread>
-
-#include <unistd.h>
 
 extern "C" int systole_test_c_participant(const char* scene, char* trace, int room);
 
 using namespace systole;
 
 namespace {
-
-std::string writeScene() {
-  const auto dir = std::filesystem::temp_directory_path() / ("systole-c-api-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: c-api\n"
-                         "time: {window: 0.1, end: 0.2}\n"
-                         "coupler: {connect-timeout: 20}\n"
-                         "participants:\n"
-                         "  Fluid: {solver: f, mesh: Fluid-Nodes}\n"
-                         "  Solid: {solver: s, mesh: Solid-Nodes}\n"
-                         "coupling:\n"
-                         "  scheme: serial-implicit\n"
-                         "  order: [Fluid, Solid]\n"
-                         "  exchange:\n"
-                         "    - {data: Force, from: Fluid, to: Solid}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid}\n"
-                         "  convergence: [{data: Displacement, relative: 1.0e-6}]\n"
-                         "output: {dir: " + (dir / "out").string() + "}\n";
-  return path;
-}
 
 // The other participant, in C++: one step per window, whatever the coupler says.
 std::string fluid(const std::string& scene) {
@@ -81,14 +54,10 @@ protocol::Step step(protocol::StepAction action, long window) {
 
 TEST_CASE("the C API's queries: checkpoints asked once per window, windows complete at their end",
           "[adapter][c-api]") {
-  const std::string path = writeScene();
+  const std::string path = test::writeFluidSolidScene("c-api");
   const config::Scene scene = config::loadScene(path);
-  transport::Inbox inbox;
-  transport::IoThread io(inbox);
-  transport::SocketListener listener(io.context(), "tcp://127.0.0.1:0", inbox, {});
-  ::setenv("SYSTOLE_COUPLER", listener.address().c_str(), 1);
-  ::setenv("SYSTOLE_TOKEN", "c-api-token", 1);
-  daemon::ParticipantHub hub(scene, "c-api-token", inbox, &listener);
+  test::LoopbackHub coupler(scene, "c-api-token");
+  daemon::ParticipantHub& hub = coupler.hub;
 
   char trace[512] = {};
   int solidResult = -1;
@@ -115,8 +84,6 @@ TEST_CASE("the C API's queries: checkpoints asked once per window, windows compl
   }
   solid.join();
   other.join();
-  ::unsetenv("SYSTOLE_COUPLER");
-  ::unsetenv("SYSTOLE_TOKEN");
   CHECK(fluidError.empty());
   INFO(trace);
   REQUIRE(solidResult == 0);

@@ -3,6 +3,7 @@
 #include "systole/Participant.hpp"
 #include "systole/participant.h"
 #include "common/Error.hpp"
+#include "support/FluidSolidScene.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -18,28 +19,7 @@ using systole::Participant;
 using systole::VertexID;
 
 namespace {
-// ctest runs each test case in its own process, two at a time: each writes its own scene.
-std::string writeScene() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("systole-adapter-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-test\n"
-                         "time: {window: 0.1, end: 1.0}\n"
-                         "coupler: {connect-timeout: 0.5}\n"
-                         "participants:\n"
-                         "  Fluid: {solver: f, mesh: Fluid-Nodes}\n"
-                         "  Solid: {solver: s, mesh: Solid-Nodes}\n"
-                         "coupling:\n"
-                         "  scheme: serial-implicit\n"
-                         "  order: [Fluid, Solid]\n"
-                         "  exchange:\n"
-                         "    - {data: Force, from: Fluid, to: Solid}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid, initialize: true}\n"
-                         "  convergence: [{data: Displacement, relative: 1.0e-6}]\n"
-                         "output: {dir: " + (dir / "out").string() + "}\n";
-  return path;
-}
+std::string writeScene() { return systole::test::writeFluidSolidScene("test"); }
 const std::vector<double> coords = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 } // namespace
 

@@ -9,6 +9,7 @@
 #include "coupler/config/SceneLoader.hpp"
 #include "coupler/daemon/Coupler.hpp"
 #include "coupler/daemon/ParticipantHub.hpp"
+#include "../support/LoopbackHub.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -77,12 +78,8 @@ std::thread participant(std::function<void()> body, std::string& error) {
 TEST_CASE("the coupler joins the edges of 2 ranks with each rank's vertex offset", "[adapter][edges]") {
   const std::string path = writeScene();
   const config::Scene scene = config::loadScene(path);
-  transport::Inbox inbox;
-  transport::IoThread io(inbox);
-  transport::SocketListener listener(io.context(), "tcp://127.0.0.1:0", inbox, {});
-  ::setenv("SYSTOLE_COUPLER", listener.address().c_str(), 1);
-  ::setenv("SYSTOLE_TOKEN", "edges-token", 1);
-  daemon::ParticipantHub hub(scene, "edges-token", inbox, &listener);
+  test::LoopbackHub coupler(scene, "edges-token");
+  daemon::ParticipantHub& hub = coupler.hub;
 
   std::string errors[3];
   const auto run = [&](const char* name, int rank, int size, int first, int count) {
@@ -118,8 +115,6 @@ TEST_CASE("the coupler joins the edges of 2 ranks with each rank's vertex offset
     FAIL(e.what());
   }
   for (auto& t : threads) t.join();
-  ::unsetenv("SYSTOLE_COUPLER");
-  ::unsetenv("SYSTOLE_TOKEN");
   for (const auto& e : errors) CHECK(e.empty());
 }
 

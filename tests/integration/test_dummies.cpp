@@ -1,7 +1,6 @@
 // The C++ and the C solver dummies coupled through the launcher and the real coupler.
+#include "../support/Csv.hpp"
 #include "support/Transport.hpp"
-
-#include <fstream>
 
 using namespace systole::test;
 
@@ -15,14 +14,10 @@ TEST_CASE("solver dummies C++ <-> C couple implicitly through `systole run`",
   // Each dummy exits 3 if a window's coupled values miss the closed-form fixed point.
   CHECK_THAT(run.out + run.err, Catch::Contains("every window matched the fixed point"));
 
-  std::ifstream csv(out + "/iterations.csv");
-  std::string header, line;
-  std::getline(csv, header);
-  CHECK(header == "window,time,iterations,converged,Displacement_relative,Pressure_relative,wall_s");
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
-    CHECK(line.find(",1,") != std::string::npos); // converged column
-  }
-  CHECK(rows == 10);
+  const CsvTable iterations = readCsvRows(out + "/iterations.csv");
+  CHECK(iterations.header == std::vector<std::string>{"window", "time", "iterations", "converged",
+                                                      "Displacement_relative", "Pressure_relative",
+                                                      "wall_s"});
+  for (const auto& row : iterations.rows) CHECK(row.at(3) == 1.0); // converged
+  CHECK(iterations.rows.size() == 10);
 }

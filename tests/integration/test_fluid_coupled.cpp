@@ -55,21 +55,6 @@ std::string fluidScene(const std::string& dir) {
   return path;
 }
 
-std::vector<std::vector<double>> readRows(const std::string& path, bool header) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  std::string line;
-  if (header) std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 } // namespace
 
 TEST_CASE("navier-stokes fluid coupled implicitly to a prescribed wall equals its standalone run",
@@ -95,8 +80,8 @@ TEST_CASE("navier-stokes fluid coupled implicitly to a prescribed wall equals it
   }
 
   for (const std::string point : {"mid", "wall"}) {
-    const auto a = readRows(coupled + "/watch-" + point + ".csv", true);
-    const auto b = readRows(dir + "/fluid/watch-" + point + ".csv", true);
+    const auto a = readCsvRows(coupled + "/watch-" + point + ".csv", true).rows;
+    const auto b = readCsvRows(dir + "/fluid/watch-" + point + ".csv", true).rows;
     REQUIRE(a.size() == 4);     // each window end
     REQUIRE(b.size() == 5);     // t = 0 and each step
     for (std::size_t column = 1; column < b.front().size(); ++column) {
@@ -113,8 +98,8 @@ TEST_CASE("navier-stokes fluid coupled implicitly to a prescribed wall equals it
 
   // The Pressure the coupler delivered: vertex 5 of the dummy is at x = 0.05 on the wall, a
   // fluid mesh vertex (nearest-neighbour mapping takes its value unchanged).
-  const auto received = readRows(dir + "/wall-pressure.csv", false);
-  const auto wall = readRows(dir + "/fluid/watch-wall.csv", true);
+  const auto received = readCsvRows(dir + "/wall-pressure.csv", false).rows;
+  const auto wall = readCsvRows(dir + "/fluid/watch-wall.csv", true).rows;
   REQUIRE(received.size() == 4);
   const int p = static_cast<int>(wall.front().size()) - 1; // last column: pressure
   double scale = 0.0;

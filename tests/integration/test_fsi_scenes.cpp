@@ -32,15 +32,11 @@ struct Quantity {
 
 /// quantities.csv by name (name,value,reference,relative_error,tolerance,pass,note).
 std::map<std::string, Quantity> readQuantities(const std::string& path) {
-  std::stringstream text(readText(path));
+  const CsvCells table = readCsvCells(path);
+  REQUIRE(table.header == std::vector<std::string>{"name", "value", "reference", "relative_error",
+                                                   "tolerance", "pass", "note"});
   std::map<std::string, Quantity> result;
-  std::string line;
-  std::getline(text, line);
-  REQUIRE(line == "name,value,reference,relative_error,tolerance,pass,note");
-  while (std::getline(text, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  for (const auto& cells : table.rows) {
     REQUIRE(cells.size() >= 6);
     Quantity& q = result[cells[0]];
     q.value = cells[1].empty() ? NAN : std::stod(cells[1]);

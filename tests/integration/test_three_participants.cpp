@@ -60,15 +60,8 @@ TEST_CASE("three participants converge in one parallel-implicit loop to the ring
     CHECK(a.at("Uc")[w] == Approx(expected[2]).epsilon(1e-8));
     CHECK(b.at("Ub")[w] == Approx(expected[1]).epsilon(1e-8));
   }
-  std::ifstream iterations(out + "/iterations.csv");
-  std::string header, line;
-  std::getline(iterations, header);
-  long windows = 0;
-  while (std::getline(iterations, line)) {
-    ++windows;
-    CHECK(line.find(",1,") != std::string::npos); // the converged column is 1
-  }
-  CHECK(windows == 10);
+  const auto converged = readCsv(out + "/iterations.csv").at("converged");
+  CHECK(converged == std::vector<double>(10, 1.0)); // every one of the 10 windows
 }
 
 TEST_CASE("the same ring without acceleration is stopped as diverging, naming the data",

@@ -2,6 +2,7 @@
 // script ends by itself within 20 s, so even a broken launcher cannot hang these tests for long.
 #include "Launcher.hpp"
 #include "TestSupport.hpp"
+#include "../support/Csv.hpp"
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -12,6 +13,7 @@
 using namespace systole;
 using namespace systole::launcher;
 using namespace systole::launcher::test;
+using systole::test::readText;
 
 namespace {
 
@@ -70,11 +72,6 @@ const std::string listening = "echo '@systole listening tcp://127.0.0.1:45678'\n
 
 bool contains(const std::ostringstream& stream, const std::string& text) {
   return stream.str().find(text) != std::string::npos;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 } // namespace
@@ -211,14 +208,10 @@ TEST_CASE("Launcher prints the time split, then the quantities once every proces
   CHECK(split < table);
   CHECK(contains(run.out, "    peak  3      3          0 %     1 %        pass\n"));
   CHECK(contains(run.out, "    last  2      3          33.3 %  1 %        FAIL\n"));
-  std::ifstream csv(run.dir.file("out/quantities.csv"));
-  std::string header, first, second;
-  std::getline(csv, header);
-  std::getline(csv, first);
-  std::getline(csv, second);
-  CHECK(header == "name,value,reference,relative_error,tolerance,pass,note");
-  CHECK(first == "peak,3,3,0,0.01,1,");
-  CHECK(second == "last,2,3,0.3333333333,0.01,0,");
+  CHECK(readText(run.dir.file("out/quantities.csv")) ==
+        "name,value,reference,relative_error,tolerance,pass,note\n"
+        "peak,3,3,0,0.01,1,\n"
+        "last,2,3,0.3333333333,0.01,0,\n");
 }
 
 TEST_CASE("Launcher quantities recomputes from an output directory: exit 0, 3 or 2", "[launcher][Launcher]") {

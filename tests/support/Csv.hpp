@@ -21,25 +21,42 @@ inline std::string readText(const std::string& path) {
   return text.str();
 }
 
+/// Cells as text: for CSVs with names or notes in them (quantities.csv).
+struct CsvCells {
+  std::vector<std::string> header; ///< empty for a file read without one
+  std::vector<std::vector<std::string>> rows; ///< blank lines skipped
+};
+
+/// Header (unless `hasHeader` is false) and rows of text cells; REQUIREs the file to exist.
+inline CsvCells readCsvCells(const std::string& path, bool hasHeader = true) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream text(line);
+    for (std::string cell; std::getline(text, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  CsvCells table;
+  std::string line;
+  if (hasHeader && std::getline(in, line)) table.header = split(line);
+  while (std::getline(in, line))
+    if (!line.empty()) table.rows.push_back(split(line));
+  return table;
+}
+
 struct CsvTable {
-  std::vector<std::string> header;
+  std::vector<std::string> header; ///< empty for a file read without one
   std::vector<std::vector<double>> rows; ///< blank lines skipped; "nan"/"inf" read as such
 };
 
-/// Header and rows; REQUIREs the file to exist.
-inline CsvTable readCsvRows(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  CsvTable table;
-  std::string line;
-  if (!std::getline(in, line)) return table;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) table.header.push_back(name);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
+/// Header (unless `hasHeader` is false) and rows of numbers; REQUIREs the file to exist.
+inline CsvTable readCsvRows(const std::string& path, bool hasHeader = true) {
+  CsvCells cells = readCsvCells(path, hasHeader);
+  CsvTable table{std::move(cells.header), {}};
+  for (const auto& text : cells.rows) {
     std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+    for (const std::string& cell : text) row.push_back(std::strtod(cell.c_str(), nullptr));
     table.rows.push_back(std::move(row));
   }
   return table;

@@ -7,6 +7,7 @@
 #include "common/protocol/Messages.hpp"
 #include "common/transport/IoThread.hpp"
 #include "common/transport/SocketChannel.hpp"
+#include "../../support/LoopbackHub.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -41,11 +42,8 @@ const config::Scene& scene() {
 const std::string kToken = "hub-token";
 
 // The coupler's end: a listener and the hub on it, in the test's thread.
-struct Coupler {
-  transport::Inbox inbox;
-  transport::IoThread io{inbox};
-  transport::SocketListener listener{io.context(), "tcp://127.0.0.1:0", inbox, {}};
-  daemon::ParticipantHub hub{scene(), kToken, inbox, &listener};
+struct Coupler : test::LoopbackHub {
+  Coupler() : LoopbackHub(scene(), kToken) {}
 };
 
 // One participant rank speaking the protocol itself. Sends leave at once; replies wait in its
