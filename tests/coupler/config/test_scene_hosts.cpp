@@ -82,6 +82,16 @@ TEST_CASE("a participant on another host than the coupler needs a reachable list
                                "coupler on host 'head', but coupler.listen is 'tcp://127.0.0.1:0'"));
   CHECK_THAT(errorOf(scene("coupler: {listen: 'tcp://0.0.0.0:0'}\n", "    host: n\n")),
              Catch::Contains("coupler.listen is 'tcp://0.0.0.0:0'"));
+  // IPv6 loopback and wildcard too (TcpAddress reads the host without its brackets).
+  CHECK_THAT(errorOf(scene("coupler: {listen: 'tcp://[::1]:0'}\n", "    host: n\n")),
+             Catch::Contains("coupler.listen is 'tcp://[::1]:0'"));
+  CHECK_THAT(errorOf(scene("coupler: {listen: 'tcp://[::]:7000'}\n", "    host: n\n")),
+             Catch::Contains("coupler.listen is 'tcp://[::]:7000'"));
+  CHECK_NOTHROW(loadSceneFromString(scene("coupler: {listen: 'tcp://[fd00::1]:0'}\n", "    host: n\n"), "t.yaml"));
+  // A malformed listen address is reported once, as such.
+  CHECK_THAT(errorOf(scene("coupler: {listen: 'tcp://no port'}\n", "    host: n\n")),
+             Catch::Contains("coupler.listen: expected tcp://HOST:PORT") &&
+                 !Catch::Contains("runs on host"));
   CHECK_THAT(errorOf(scene("coupler: {listen: mpi-port}\n", "    host: n\n")),
              Catch::Contains("mpi-port works on one host only; use tcp://ADDRESS:0"));
   CHECK_THAT(errorOf(scene("coupler: {listen: unix}\n", "    host: n\n")),
