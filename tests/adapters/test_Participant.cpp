@@ -9,11 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 using systole::Participant;
 using systole::VertexID;
@@ -144,10 +140,7 @@ TEST_CASE("the C API reports failures through return codes and messages", "[adap
 }
 
 TEST_CASE("a converted pressure is read as Force, 3 values per vertex", "[adapter]") {
-  const auto dir = std::filesystem::temp_directory_path() / "systole-adapter-convert";
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-convert\n"
+  const auto path = systole::test::writeAdapterScene("convert", "scene: adapter-convert\n"
                          "time: {window: 0.1, end: 1.0}\n"
                          "participants:\n"
                          "  Fluid: {solver: f, mesh: Fluid-Faces}\n"
@@ -158,7 +151,7 @@ TEST_CASE("a converted pressure is read as Force, 3 values per vertex", "[adapte
                          "  exchange:\n"
                          "    - {data: Pressure, from: Fluid, to: Solid, convert: pressure-to-force,\n"
                          "       mapping: {method: nearest-neighbor, constraint: conservative}}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid}\n";
+                         "    - {data: Displacement, from: Solid, to: Fluid}\n");
   Participant fluid("Fluid", path), solid("Solid", path);
   CHECK(fluid.getDataDimensions("Fluid-Faces", "Pressure") == 1);
   CHECK(solid.getDataDimensions("Solid-Nodes", "Force") == 3);

@@ -10,31 +10,24 @@
 #include "coupler/daemon/Coupler.hpp"
 #include "coupler/daemon/ParticipantHub.hpp"
 #include "../support/LoopbackHub.hpp"
+#include "support/FluidSolidScene.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <unistd.h>
-
 using namespace systole;
 
 namespace {
 
 std::string writeScene() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("systole-adapter-edges-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-edges\n"
+  return test::writeAdapterScene("edges", "scene: adapter-edges\n"
                          "time: {window: 0.1, end: 1.0}\n"
                          "coupler: {connect-timeout: 20}\n"
                          "participants:\n"
@@ -45,9 +38,7 @@ std::string writeScene() {
                          "  order: [Fluid, Solid]\n"
                          "  exchange:\n"
                          "    - {data: Pressure, from: Fluid, to: Solid, mapping: nearest-projection}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid}\n"
-                         "output: {dir: " + (dir / "out").string() + "}\n";
-  return path;
+                         "    - {data: Displacement, from: Solid, to: Fluid}\n");
 }
 
 // The points x = first .. first + count - 1 on the x axis and the edges joining them in order,
@@ -123,12 +114,7 @@ namespace {
 // Fluid and Solid, one window of serial-explicit coupling, nearest projection both ways; `keys`
 // are added to both exchanges.
 std::string writeRunScene(const std::string& label, const std::string& keys) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("systole-adapter-overlap-" + label + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-overlap\n"
+  return test::writeAdapterScene("overlap-" + label, "scene: adapter-overlap\n"
                          "time: {window: 0.1, end: 0.1}\n"
                          "coupler: {connect-timeout: 20}\n"
                          "participants:\n"
@@ -139,9 +125,7 @@ std::string writeRunScene(const std::string& label, const std::string& keys) {
                          "  order: [Fluid, Solid]\n"
                          "  exchange:\n"
                          "    - {data: Pressure, from: Fluid, to: Solid, mapping: nearest-projection" + keys + "}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid, mapping: nearest-projection" + keys + "}\n"
-                         "output: {dir: " + (dir / "out").string() + "}\n";
-  return path;
+                         "    - {data: Displacement, from: Solid, to: Fluid, mapping: nearest-projection" + keys + "}\n");
 }
 
 // A participant's whole run on the arc of radius 5 mm (`scale` times its coordinates), as a

@@ -105,6 +105,15 @@ struct Everyone {
   }
 };
 
+// A Step of window `window` (0-based) of the scene's 0.1 s windows, without data.
+protocol::Step windowStep(long window, bool writeCheckpoint = false) {
+  protocol::Step step;
+  step.window = window;
+  step.windowSize = 0.1;
+  step.writeCheckpoint = writeCheckpoint;
+  return step;
+}
+
 std::string refusal(Rank& r) {
   const protocol::Frame f = r.receive();
   REQUIRE(f.type == MessageType::Refuse);
@@ -131,10 +140,7 @@ TEST_CASE("the hub joins a parallel participant's mesh parts in rank order", "[h
 TEST_CASE("a Step is cut per rank and the ranks' Advances are joined", "[hub]") {
   Coupler c;
   Everyone all(c);
-  protocol::Step step;
-  step.window = 0;
-  step.windowSize = 0.1;
-  step.writeCheckpoint = true;
+  protocol::Step step = windowStep(0, true);
   step.data.push_back(protocol::DataBlock{"Fluid-Mesh", "Displacement", 3, {}});
   for (int v = 0; v < 18; ++v) step.data[0].values.push_back(v);
   c.hub.sendStep("Fluid", step);
@@ -195,9 +201,7 @@ TEST_CASE("ranks that disagree about the window or their data stop the run", "[h
 TEST_CASE("a participant that disconnects or aborts is named with the window", "[hub]") {
   Coupler c;
   Everyone all(c);
-  protocol::Step step;
-  step.window = 1;
-  c.hub.sendStep("Solid", step);
+  c.hub.sendStep("Solid", windowStep(1));
   SECTION("disconnect") {
     all.solid.channel->close();
     CHECK_THROWS_WITH(c.hub.awaitAdvance("Solid"),
