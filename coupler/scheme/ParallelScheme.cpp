@@ -21,12 +21,8 @@ void ParallelScheme::sendAll(StepAction action, long window) {
 }
 
 long ParallelScheme::run() {
-  const long windows = scene_.time.windows;
-  const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
+  auto [windows, maxIterations, report] = startRun(scene_, control_ ? &*control_ : nullptr);
   long unconverged = 0;
-  WindowReport report;
-  report.windows = windows;
-  if (control_) report.measureNames = control_->measureNames();
   std::vector<std::size_t> all;
   for (std::size_t i = 0; i < data_.size(); ++i) all.push_back(i);
   const auto reference = [&](std::size_t i) -> const Eigen::VectorXd& { return data_[i].sent; };

@@ -34,12 +34,8 @@ void SerialScheme::receive(const std::string& participant, long window) {
 }
 
 long SerialScheme::run() {
-  const long windows = scene_.time.windows;
-  const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
+  auto [windows, maxIterations, report] = startRun(scene_, control_ ? &*control_ : nullptr);
   long unconverged = 0;
-  WindowReport report;
-  report.windows = windows;
-  if (control_) report.measureNames = control_->measureNames();
   std::vector<std::size_t> secondsData;
   for (std::size_t i = 0; i < data_.size(); ++i)
     if (data_[i].settings.from == second_) secondsData.push_back(i);

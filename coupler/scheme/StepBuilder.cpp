@@ -54,6 +54,15 @@ void reportUnconverged(const config::Scene& scene, long window, long maxIteratio
                        "windows are not logged, iterations.csv and the run's summary count them");
 }
 
+RunStart startRun(const config::Scene& scene, const ImplicitControl* control) {
+  RunStart start;
+  start.windows = scene.time.windows;
+  start.maxIterations = control ? scene.coupling.maxIterations : 1;
+  start.report.windows = start.windows;
+  if (control) start.report.measureNames = control->measureNames();
+  return start;
+}
+
 bool finishIteration(ImplicitControl* control, WindowTimer& timer, long iteration, long maxIterations,
                      WindowReport& report,
                      const std::function<const Eigen::VectorXd&(std::size_t)>& reference,

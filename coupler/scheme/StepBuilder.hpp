@@ -25,6 +25,14 @@ void acceptAdvance(std::vector<CouplingData>& data, const std::string& participa
 /// iterations.csv and the run's summary count them all.
 inline constexpr long kLoggedUnconverged = 3;
 void reportUnconverged(const config::Scene& scene, long window, long maxIterations, long earlier);
+/// What every scheme's run starts from: the windows, the iterations a window may take (1 for
+/// explicit schemes, `control` null) and the report it fills window by window.
+struct RunStart {
+  long windows = 0;
+  long maxIterations = 1;
+  WindowReport report;
+};
+RunStart startRun(const config::Scene& scene, const ImplicitControl* control);
 /// Closes iteration `iteration` (1-based) the same way in every scheme, once every participant's
 /// Advance is in: times it, measures convergence against `reference` (ImplicitControl::measure)
 /// and returns true when the window is over (explicit schemes, `control` null: after one
