@@ -1,10 +1,12 @@
 #include "systole/Participant.hpp"
 
 #include "CouplerAddress.hpp"
+#include "coupler/config/ChannelOptions.hpp"
 #include "coupler/config/SceneLoader.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "common/protocol/Messages.hpp"
+#include "common/transport/Address.hpp"
 #include "common/transport/IoThread.hpp"
 #include "common/transport/BufferMemory.hpp"
 #include "common/transport/MpiEngine.hpp"
@@ -166,13 +168,9 @@ public:
         throw Error("initialize(): mesh '" + n + "' has no vertices; call setMeshVertices first");
     const adapter::CouplerAddress where = adapter::findCoupler(scene_);
     transport::keepFreedMemory();
-    transport::ChannelOptions options;
-    options.maxPayload = static_cast<std::size_t>(scene_.coupler.maxFrameMiB) << 20;
-    options.heartbeat = scene_.coupler.heartbeat;
-    options.peerTimeout = scene_.coupler.peerTimeout;
-    options.firstFrameTimeout = scene_.coupler.connectTimeout;
+    const transport::ChannelOptions options = config::channelOptions(scene_.coupler);
     transport::ConnectLock connectLock; // held until the coupler's Welcome (see ConnectLock)
-    if (where.address.rfind("mpi-port:", 0) == 0) {
+    if (transport::MpiPortAddress::matches(where.address)) {
       const std::string run = adapter::runDirectory(scene_);
       transport::useOmpiServer(transport::ompiServerUriPath(run));
       transport::MpiEngine::instance(); // initialises MPI before connectGroup() asks it
@@ -222,8 +220,10 @@ public:
     protocol::Step step = protocol::decodeStep(awaitFrame());
     for (auto& b : step.data) {
       auto it = reads_.find({b.mesh, b.data});
-      if (it == reads_.end() || b.values.size() != it->second.values.size())
-        fail("the coupler sent unexpected data '" + b.data + "' on mesh '" + b.mesh + "'");
+      if (it == reads_.end() || b.dimension != it->second.dimension ||
+          b.values.size() != it->second.values.size())
+        fail("the coupler sent unexpected data '" + b.data + "' on mesh '" + b.mesh + "' (" +
+             std::to_string(b.values.size()) + " values of dimension " + std::to_string(b.dimension) + ")");
       it->second.values = std::move(b.values);
     }
     window_ = step.window;
@@ -395,11 +395,11 @@ double Participant::getMaxTimeStepSize() const {
   return impl_->windowSize_ - impl_->timeInWindow_;
 }
 
-bool Participant::requiresWritingCheckpoint() {
+bool Participant::requiresWritingCheckpoint() const {
   return impl_->implicit_ && impl_->writeCheckpoint_;
 }
 
-bool Participant::requiresReadingCheckpoint() {
+bool Participant::requiresReadingCheckpoint() const {
   return impl_->implicit_ && impl_->readCheckpoint_;
 }
 

@@ -2,7 +2,6 @@
 
 #include "SerialScheme.hpp"
 #include "StepBuilder.hpp"
-#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 
 namespace systole::scheme {
@@ -22,12 +21,8 @@ void ParallelScheme::sendAll(StepAction action, long window) {
 }
 
 long ParallelScheme::run() {
-  const long windows = scene_.time.windows;
-  const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
+  auto [windows, maxIterations, report] = startRun(scene_, control_ ? &*control_ : nullptr);
   long unconverged = 0;
-  WindowReport report;
-  report.windows = windows;
-  if (control_) report.measureNames = control_->measureNames();
   std::vector<std::size_t> all;
   for (std::size_t i = 0; i < data_.size(); ++i) all.push_back(i);
   const auto reference = [&](std::size_t i) -> const Eigen::VectorXd& { return data_[i].sent; };
@@ -52,16 +47,9 @@ long ParallelScheme::run() {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      timer_.iterationDone();
-      if (control_) {
-        Stopwatch convergence(timer_.convergenceSeconds());
-        converged = control_->measure(iteration, report, reference);
-      }
-      if (!implicit_ || converged || iteration >= maxIterations) break;
-      {
-        Stopwatch acceleration(timer_.accelerationSeconds());
-        control_->accelerate(all);
-      }
+      if (finishIteration(control_ ? &*control_ : nullptr, timer_, iteration, maxIterations, report,
+                          reference, all, converged))
+        break;
       sendAll(StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,

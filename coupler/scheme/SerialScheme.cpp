@@ -1,7 +1,6 @@
 #include "SerialScheme.hpp"
 
 #include "StepBuilder.hpp"
-#include "Stopwatch.hpp"
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 
@@ -35,12 +34,8 @@ void SerialScheme::receive(const std::string& participant, long window) {
 }
 
 long SerialScheme::run() {
-  const long windows = scene_.time.windows;
-  const long maxIterations = implicit_ ? scene_.coupling.maxIterations : 1;
+  auto [windows, maxIterations, report] = startRun(scene_, control_ ? &*control_ : nullptr);
   long unconverged = 0;
-  WindowReport report;
-  report.windows = windows;
-  if (control_) report.measureNames = control_->measureNames();
   std::vector<std::size_t> secondsData;
   for (std::size_t i = 0; i < data_.size(); ++i)
     if (data_[i].settings.from == second_) secondsData.push_back(i);
@@ -65,16 +60,9 @@ long SerialScheme::run() {
         if (control_) control_->explainFailure(e, iteration);
         throw;
       }
-      timer_.iterationDone();
-      if (control_) {
-        Stopwatch convergence(timer_.convergenceSeconds());
-        converged = control_->measure(iteration, report, reference);
-      }
-      if (!implicit_ || converged || iteration >= maxIterations) break;
-      {
-        Stopwatch acceleration(timer_.accelerationSeconds());
-        control_->accelerate(secondsData);
-      }
+      if (finishIteration(control_ ? &*control_ : nullptr, timer_, iteration, maxIterations, report,
+                          reference, secondsData, converged))
+        break;
       send(first_, StepAction::RepeatWindow, window);
     }
     unconverged += endWindow(scene_, data_, control_ ? &*control_ : nullptr, report, observer_,

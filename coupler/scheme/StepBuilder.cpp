@@ -14,7 +14,6 @@ protocol::Step buildStep(const config::Scene& scene, const std::vector<CouplingD
   step.writeCheckpoint = implicit && action == protocol::StepAction::NewWindow;
   step.window = window;
   step.windowSize = scene.time.window;
-  step.windowStart = static_cast<double>(window) * scene.time.window;
   if (action != protocol::StepAction::Finish) {
     Stopwatch mapping(mappingSeconds);
     for (const auto& d : data)
@@ -53,6 +52,31 @@ void reportUnconverged(const config::Scene& scene, long window, long maxIteratio
   else if (earlier == kLoggedUnconverged - 1)
     log::warning(what, "; moving on (coupling.on-max-iterations: continue); further unconverged "
                        "windows are not logged, iterations.csv and the run's summary count them");
+}
+
+RunStart startRun(const config::Scene& scene, const ImplicitControl* control) {
+  RunStart start;
+  start.windows = scene.time.windows;
+  start.maxIterations = control ? scene.coupling.maxIterations : 1;
+  start.report.windows = start.windows;
+  if (control) start.report.measureNames = control->measureNames();
+  return start;
+}
+
+bool finishIteration(ImplicitControl* control, WindowTimer& timer, long iteration, long maxIterations,
+                     WindowReport& report,
+                     const std::function<const Eigen::VectorXd&(std::size_t)>& reference,
+                     const std::vector<std::size_t>& passOn, bool& converged) {
+  timer.iterationDone();
+  if (!control) return true; // explicit: one pass per window
+  {
+    Stopwatch convergence(timer.convergenceSeconds());
+    converged = control->measure(iteration, report, reference);
+  }
+  if (converged || iteration >= maxIterations) return true;
+  Stopwatch acceleration(timer.accelerationSeconds());
+  control->accelerate(passOn);
+  return false;
 }
 
 long endWindow(const config::Scene& scene, std::vector<CouplingData>& data, ImplicitControl* control,

@@ -3,43 +3,19 @@
 #include "systole/Participant.hpp"
 #include "systole/participant.h"
 #include "common/Error.hpp"
+#include "support/FluidSolidScene.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 using systole::Participant;
 using systole::VertexID;
 
 namespace {
-// ctest runs each test case in its own process, two at a time: each writes its own scene.
-std::string writeScene() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("systole-adapter-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-test\n"
-                         "time: {window: 0.1, end: 1.0}\n"
-                         "coupler: {connect-timeout: 0.5}\n"
-                         "participants:\n"
-                         "  Fluid: {solver: f, mesh: Fluid-Nodes}\n"
-                         "  Solid: {solver: s, mesh: Solid-Nodes}\n"
-                         "coupling:\n"
-                         "  scheme: serial-implicit\n"
-                         "  order: [Fluid, Solid]\n"
-                         "  exchange:\n"
-                         "    - {data: Force, from: Fluid, to: Solid}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid, initialize: true}\n"
-                         "  convergence: [{data: Displacement, relative: 1.0e-6}]\n"
-                         "output: {dir: " + (dir / "out").string() + "}\n";
-  return path;
-}
+std::string writeScene() { return systole::test::writeFluidSolidScene("test"); }
 const std::vector<double> coords = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 } // namespace
 
@@ -164,10 +140,7 @@ TEST_CASE("the C API reports failures through return codes and messages", "[adap
 }
 
 TEST_CASE("a converted pressure is read as Force, 3 values per vertex", "[adapter]") {
-  const auto dir = std::filesystem::temp_directory_path() / "systole-adapter-convert";
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "scene.yaml").string();
-  std::ofstream(path) << "scene: adapter-convert\n"
+  const auto path = systole::test::writeAdapterScene("convert", "scene: adapter-convert\n"
                          "time: {window: 0.1, end: 1.0}\n"
                          "participants:\n"
                          "  Fluid: {solver: f, mesh: Fluid-Faces}\n"
@@ -178,7 +151,7 @@ TEST_CASE("a converted pressure is read as Force, 3 values per vertex", "[adapte
                          "  exchange:\n"
                          "    - {data: Pressure, from: Fluid, to: Solid, convert: pressure-to-force,\n"
                          "       mapping: {method: nearest-neighbor, constraint: conservative}}\n"
-                         "    - {data: Displacement, from: Solid, to: Fluid}\n";
+                         "    - {data: Displacement, from: Solid, to: Fluid}\n");
   Participant fluid("Fluid", path), solid("Solid", path);
   CHECK(fluid.getDataDimensions("Fluid-Faces", "Pressure") == 1);
   CHECK(solid.getDataDimensions("Solid-Nodes", "Force") == 3);
