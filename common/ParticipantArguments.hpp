@@ -1,6 +1,7 @@
 #pragma once
 // The command line every small participant (dummies, test writers) accepts, as the launcher
-// starts it: `--scene FILE --participant NAME [--check]`.
+// starts it: `--scene FILE --participant NAME [--check]` (the coupled form of the solvers' command
+// line, common/runtime/SolverArguments.hpp).
 #include <string>
 
 namespace systole {

@@ -2,11 +2,11 @@
 
 #include "common/Error.hpp"
 #include "common/fem/PetscSession.hpp"
+#include "common/runtime/SceneVocabulary.hpp"
 #include "fluid-solver/ns/FluidRunLoops.hpp"
 #include "systole/Participant.hpp"
 
 #include <cstdint>
-#include <filesystem>
 #include <type_traits>
 
 namespace systole::fluid {
@@ -15,40 +15,41 @@ namespace systole::fluid {
 static_assert(std::is_same_v<VertexID, std::int32_t>);
 
 namespace {
-// The mesh file must exist before gmsh is asked (it only logs a missing file), and --check says so.
-void requireMeshFile(const SceneParticipant& entry, const ns::FluidSceneSettings& settings) {
-  if (!settings.meshPath.empty() && !std::filesystem::is_regular_file(settings.meshPath))
-    entry.settings.child("mesh").error("no file " + settings.meshPath +
-                                       " (a relative path is taken from the scene file's directory)");
+
+// Everything the run checks before it meshes: the settings, the mesh file (gmsh only logs a
+// missing one), the interface of a coupled run, the end time of a standalone one. Recorded
+// first, so FluidSceneSettings::read throws them together with its own.
+ns::FluidSceneSettings readChecked(const runtime::SolverRun& run) {
+  const SceneParticipant& entry = run.entry;
+  runtime::readMeshFile(entry.settings, run.args.scene).requireExisting();
+  if (!run.args.standalone && !entry.settings.child("interface").present())
+    entry.settings.error("a coupled navier-stokes participant needs interface: {group: NAME}");
+  const double end = run.args.standalone
+                         ? run.scene.child("time").requiredNumber("end", yaml::Range::positive())
+                         : 0.0;
+  auto settings = ns::FluidSceneSettings::read(entry.settings, entry.model, run.args.scene, entry.mesh);
+  settings.endTime = end;
+  if (!settings.outputDir.empty()) settings.outputDir = run.outputDirectory(settings.outputDir);
+  return settings;
 }
+
 } // namespace
 
-void runNavierStokesStandalone(const std::string& scenePath, const SceneParticipant& entry,
-                               const yaml::Settings& scene) {
-  const auto settings = ns::FluidSceneSettings::read(entry.settings, entry.model, scenePath);
-  requireMeshFile(entry, settings);
-  const double end = scene.child("time").requiredNumber("end", yaml::Range::positive());
-  scene.errors().throwIfAny();
-  ns::FluidRunner runner(settings);
-  ns::runStandalone(runner, end);
-}
-
-void runNavierStokesCoupled(const std::string& scenePath, const std::string& name,
-                            const SceneParticipant& entry, const yaml::Settings& scene, bool check) {
-  (void)scene;
-  const auto settings = ns::FluidSceneSettings::read(entry.settings, entry.model, scenePath);
-  requireMeshFile(entry, settings);
-  if (settings.interfaceGroup.empty())
-    entry.settings.error("a coupled navier-stokes participant needs interface: {group: NAME}");
-  entry.settings.errors().throwIfAny();
-  if (check) return;
+void runNavierStokes(const runtime::SolverRun& run) {
+  const ns::FluidSceneSettings settings = readChecked(run);
+  if (run.args.check) return;
+  if (run.args.standalone) {
+    ns::FluidRunner runner(settings);
+    ns::runStandalone(runner, settings.endTime);
+    return;
+  }
   // Each rank would register the whole interface with the coupler: not supported yet.
   if (fem::worldSize() > 1)
-    throw ConfigError(scenePath + ": participant '" + name + "' (navier-stokes) runs coupled on one "
-                      "rank only; remove its 'ranks:' setting (several ranks work with --standalone)");
+    run.refuseMode("runs coupled on one rank only; remove its 'ranks:' setting (several ranks "
+                   "work with --standalone)");
   ns::FluidRunner runner(settings);
-  Participant participant(name, scenePath);
-  ns::runCoupled(participant, runner, entry.mesh);
+  Participant participant(run.args.participant, run.args.scene);
+  ns::runCoupled(participant, runner, run.entry.mesh);
 }
 
 } // namespace systole::fluid

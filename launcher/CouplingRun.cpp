@@ -90,10 +90,11 @@ std::size_t CouplingRun::start(Supervisor& supervisor, const ParticipantCommand&
   // Another host has another working directory and none of our environment: the run directory
   // goes along, absolute (the filesystem is assumed shared, as for mpirun across hosts).
   std::error_code ec;
-  const auto dir = std::filesystem::absolute(config::outputDirectory(scene_.output), ec);
+  const runtime::RunDirectory run = config::runDirectory(scene_.output);
+  const auto dir = std::filesystem::absolute(run.path(), ec);
   environment.push_back({"SYSTOLE_OUTPUT_DIR", dir.lexically_normal().string()});
   // The token goes as a file: the remote command line, `env K=V` included, shows in `ps`.
-  if (!tokenFile_) tokenFile_.emplace((dir / ".systole" / "token").lexically_normal().string(), token_);
+  if (!tokenFile_) tokenFile_.emplace(run.tokenFile(), token_);
   for (auto& [key, value] : environment)
     if (key == "SYSTOLE_TOKEN") {
       key = "SYSTOLE_TOKEN_FILE";

@@ -1,13 +1,50 @@
 #include "CoupledRun.hpp"
 
-#include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/runtime/CoupledRun.hpp"
 #include "rigid-solver/model/Trajectory.hpp"
 #include "systole/Participant.hpp"
 
-#include <cmath>
-
 namespace systole::rigid {
+namespace {
+
+// One step per window: Houbolt's history assumes a constant step, and the coupler holds the load
+// constant over the window anyway (the loop's default step is the window's remainder).
+class CoupledBodies : public runtime::CoupledModel {
+public:
+  CoupledBodies(RigidSystem& system, const RigidSettings& settings, TrajectoryWriter& writer)
+      : system_(system), settings_(settings), writer_(writer), checkpoint_(system.state()),
+        displacement_(system.displacements()) {}
+
+  long windows() const { return windows_; }
+  void save() override { checkpoint_ = system_.state(); }
+  void restore() override { system_.setState(checkpoint_); }
+  std::string inputName() const override {
+    return settings_.model.coupledLoad == CoupledLoad::Traction ? "Traction" : "Pressure";
+  }
+  void setInputs(const std::vector<double>& values, double, double) override { load_ = values; }
+  void step(double dt) override {
+    system_.step(dt, load_);
+    displacement_ = system_.displacements();
+  }
+  std::vector<runtime::CouplingData> outputs() const override { return {{"Displacement", displacement_}}; }
+  void windowComplete(bool last) override {
+    ++windows_;
+    if (windows_ % settings_.outputEvery == 0 || last) writer_.write(system_);
+    log::debug("window ", windows_, " t ", system_.time(), " first body angle ",
+               system_.bodies().front().angle(), " rad");
+  }
+
+private:
+  RigidSystem& system_;
+  const RigidSettings& settings_;
+  TrajectoryWriter& writer_;
+  RigidSystem::State checkpoint_;
+  std::vector<double> load_, displacement_;
+  long windows_ = 0;
+};
+
+} // namespace
 
 std::string missingSurfaceProblem(const RigidSettings& settings) {
   for (const BodyDefinition& body : settings.model.bodies)
@@ -16,18 +53,15 @@ std::string missingSurfaceProblem(const RigidSettings& settings) {
          "on; add shape: {type: box, size: [...]} to a body (or run it with --standalone)";
 }
 
-void runCoupled(const std::string& scenePath, const std::string& participantName,
-                const std::string& mesh, const RigidSettings& settings,
+void runCoupled(const runtime::SolverRun& run, const RigidSettings& settings,
                 const std::string& outputDirectory) {
-  if (const std::string problem = missingSurfaceProblem(settings); !problem.empty())
-    throw ConfigError(scenePath + ": participants." + participantName + ".settings.bodies: " + problem);
   RigidSystem system(settings.model);
   system.start(0.0, true);
 
-  systole::Participant participant(participantName, scenePath);
+  const std::string& mesh = run.entry.mesh;
+  Participant participant(run.args.participant, run.args.scene);
   const std::vector<double> coordinates = system.initialCoordinates();
-  const std::size_t n = coordinates.size() / 3;
-  std::vector<VertexID> ids(n);
+  std::vector<VertexID> ids(coordinates.size() / 3);
   participant.setMeshVertices(mesh, coordinates, ids);
   // The generated meshes are numbered like the coupler's ids (0-based, in order), so faces map
   // directly; the translation keeps working should ids ever be offset.
@@ -39,38 +73,11 @@ void runCoupled(const std::string& scenePath, const std::string& participantName
   if (!quads.empty()) participant.setMeshQuads(mesh, quads);
   if (!triangles.empty()) participant.setMeshTriangles(mesh, triangles);
 
-  std::vector<double> displacement(3 * n, 0.0);
-  if (participant.requiresInitialData()) participant.writeData(mesh, "Displacement", ids, displacement);
-  participant.initialize();
-
-  const bool traction = settings.model.coupledLoad == CoupledLoad::Traction;
-  const std::string loadName = traction ? "Traction" : "Pressure";
-  std::vector<double> load((traction ? 3 : 1) * n, 0.0);
   TrajectoryWriter writer(outputDirectory, system);
   writer.write(system);
-  RigidSystem::State checkpoint = system.state();
-  long windows = 0;
-  while (participant.isCouplingOngoing()) {
-    if (participant.requiresWritingCheckpoint()) checkpoint = system.state();
-    // One step per window: Houbolt's history assumes a constant step, and the coupler holds the
-    // load constant over the window anyway.
-    const double dt = participant.getMaxTimeStepSize();
-    participant.readData(mesh, loadName, ids, dt, load);
-    system.step(dt, load);
-    displacement = system.displacements();
-    participant.writeData(mesh, "Displacement", ids, displacement);
-    participant.advance(dt);
-    if (participant.requiresReadingCheckpoint()) {
-      system.setState(checkpoint);
-      continue;
-    }
-    ++windows;
-    if (windows % settings.outputEvery == 0 || !participant.isCouplingOngoing()) writer.write(system);
-    log::debug("window ", windows, " t ", system.time(), " first body angle ",
-               system.bodies().front().angle(), " rad");
-  }
-  participant.finalize();
-  log::info("finished ", windows, " windows; trajectories in ", outputDirectory);
+  CoupledBodies bodies(system, settings, writer);
+  runtime::runCoupled(participant, bodies, mesh, ids);
+  log::info("finished ", bodies.windows(), " windows; trajectories in ", outputDirectory);
 }
 
 } // namespace systole::rigid

@@ -17,14 +17,12 @@ std::string env(const char* name) {
 }
 } // namespace
 
-std::string runDirectory(const config::Scene& scene) {
-  return env("SYSTOLE_OUTPUT_DIR").empty() ? scene.output.dir : env("SYSTOLE_OUTPUT_DIR");
-}
+std::string runDirectory(const config::Scene& scene) { return config::outputDirectory(scene.output); }
 
 CouplerAddress findCoupler(const config::Scene& scene) {
   CouplerAddress found{env("SYSTOLE_COUPLER"), transport::runTokenFromEnvironment()};
   if (!found.address.empty()) return found;
-  const std::string path = runDirectory(scene) + "/.systole/coupler";
+  const std::string path = config::runDirectory(scene.output).addressFile();
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::milliseconds(static_cast<long long>(scene.coupler.connectTimeout * 1000));
   while (true) {

@@ -1,7 +1,8 @@
 #pragma once
 // The validated scene: plain structs, no YAML. SceneLoader builds them (parse + validate, with
 // file:line errors); factories elsewhere build components from them. Units are SI throughout.
-#include <cstdlib>
+#include "common/runtime/RunDirectory.hpp"
+
 #include <map>
 #include <optional>
 #include <string>
@@ -217,12 +218,12 @@ struct OutputSettings {
   std::vector<QuantitySettings> quantities;
 };
 
-/// The output directory a run actually uses: $SYSTOLE_OUTPUT_DIR when set (it overrides the scene
-/// for every process of a run), else output.dir. Relative to the working directory.
-inline std::string outputDirectory(const OutputSettings& output) {
-  const char* overridden = std::getenv("SYSTOLE_OUTPUT_DIR");
-  return overridden && *overridden ? overridden : output.dir;
+/// The directory a run actually uses and its .systole/ files (common/runtime/RunDirectory.hpp):
+/// $SYSTOLE_OUTPUT_DIR when set, else output.dir.
+inline runtime::RunDirectory runDirectory(const OutputSettings& output) {
+  return runtime::RunDirectory(output.dir);
 }
+inline std::string outputDirectory(const OutputSettings& output) { return runDirectory(output).path(); }
 
 struct Scene {
   std::string file;              ///< path it was loaded from

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 std::string outputDirectory(const config::Scene& scene) { return config::outputDirectory(scene.output); }
 
 std::string addressFilePath(const config::Scene& scene) {
-  return outputDirectory(scene) + "/.systole/coupler";
+  return config::runDirectory(scene.output).addressFile();
 }
 
 namespace {
@@ -127,8 +127,9 @@ Coupler::Coupler(const config::Scene& scene, std::string token)
 
 int Coupler::run() {
   const auto start = std::chrono::steady_clock::now();
-  const std::string outDir = outputDirectory(scene_);
-  fs::create_directories(outDir + "/.systole");
+  const runtime::RunDirectory run = config::runDirectory(scene_.output);
+  const std::string outDir = run.path();
+  fs::create_directories(run.internalDirectory());
 
   transport::Inbox inbox; // before the IoThread, which delivers into it until it is gone
   std::optional<transport::IoThread> socketIo; // tcp and unix
@@ -145,14 +146,14 @@ int Coupler::run() {
     for (const auto& [name, p] : scene_.participants) ranks += p.ranks;
     if (!std::getenv("OMPI_MCA_pmix_server_uri")) {
       const std::string uri = transport::ompiServerUriPath(outDir);
-      ompiServer.emplace(uri, outDir + "/.systole/ompi-server.log", 10.0);
+      ompiServer.emplace(uri, run.internalDirectory() + "/ompi-server.log", 10.0);
       transport::useOmpiServer(uri);
     }
     listenerPtr = std::make_unique<transport::MpiPortListener>(inbox, options, ranks);
   } else {
     // unix: a socket file beside the address file, which only processes of this host can reach.
     const std::string address = scene_.coupler.listen == "unix"
-                                    ? transport::UnixAddress{fs::absolute(outDir) / ".systole/coupler.sock"}.toString()
+                                    ? transport::UnixAddress{run.socketFile()}.toString()
                                     : scene_.coupler.listen;
     socketIo.emplace(inbox);
     listenerPtr = std::make_unique<transport::SocketListener>(socketIo->context(), address, inbox, options);

@@ -1,9 +1,8 @@
 #pragma once
 // The two ways systole-fluid runs a FluidRunner: standalone to an end time with the prescribed
-// wall motion, or coupled through the adapter. The coupled loop is a template over the coupling
-// object (systole::Participant in systole-fluid, a scripted fake in the tests), so the window
-// bookkeeping — checkpoints, repeated windows, output at completed windows only — is tested
-// without a coupler.
+// wall motion, or coupled through the adapter with the solvers' one coupled loop
+// (common/runtime/CoupledRun.hpp; a scripted fake stands in for the adapter in the tests).
+#include "common/runtime/CoupledRun.hpp"
 #include "fluid-solver/ns/FluidRunner.hpp"
 
 #include <cstdint>
@@ -19,15 +18,38 @@ void logStep(const FluidRunner& runner, const StepReport& report);
 /// applying the wall motion; output at t = 0 and after every step.
 void runStandalone(FluidRunner& runner, double end);
 
-/// The coupled run on the adapter mesh `mesh`: registers the interface vertices (and in 3D their
-/// triangles), writes settings().interfaceData, reads Displacement, checkpoints and restores for
-/// repeated windows, and writes the output at every completed window. `Coupling` has
+/// The fluid's side of the coupled loop (common/runtime/CoupledRun.hpp): reads Displacement,
+/// writes settings().interfaceData, checkpoints the flow and mesh state, output at every
+/// completed window.
+class CoupledFluid : public runtime::CoupledModel {
+public:
+  explicit CoupledFluid(FluidRunner& runner) : runner_(runner), saved_(runner.checkpoint()) {}
+  void save() override { saved_ = runner_.checkpoint(); }
+  void restore() override { runner_.restore(saved_); }
+  double stepSize(double remaining) const override {
+    return runtime::stepWithin(remaining, runner_.settings().timeStep);
+  }
+  std::string inputName() const override { return "Displacement"; }
+  void setInputs(const std::vector<double>& values, double, double) override {
+    runner_.setInterfaceDisplacement(values);
+  }
+  void step(double dt) override { logStep(runner_, runner_.step(dt)); }
+  std::vector<runtime::CouplingData> outputs() const override {
+    return {{dataName(runner_.settings().interfaceData), runner_.interfaceData()}};
+  }
+  void windowComplete(bool) override { runner_.writeOutput(); }
+
+private:
+  FluidRunner& runner_;
+  FluidRunner::Checkpoint saved_;
+};
+
+/// The coupled run on the adapter mesh `mesh`: registers the interface vertices (and their
+/// triangles in 3D, edges in 2D), then runtime::runCoupled with CoupledFluid. `Coupling` has
 /// systole::Participant's methods; vertex ids are std::int32_t (systole::VertexID).
 template <class Coupling>
 void runCoupled(Coupling& participant, FluidRunner& runner, const std::string& mesh) {
   using VertexId = std::int32_t;
-  const FluidSceneSettings& settings = runner.settings();
-  const std::string written = dataName(settings.interfaceData);
   const std::vector<double> coordinates = runner.interfaceCoordinates();
   std::vector<VertexId> ids(coordinates.size() / 3);
   participant.setMeshVertices(mesh, coordinates, ids);
@@ -37,26 +59,8 @@ void runCoupled(Coupling& participant, FluidRunner& runner, const std::string& m
   for (int k : runner.interfaceFacets()) faces.push_back(ids[k]);
   if (runner.solver().mesh().dim == 3) participant.setMeshTriangles(mesh, faces);
   else participant.setMeshEdges(mesh, faces);
-  std::vector<double> displacement(3 * ids.size(), 0.0);
-  if (participant.requiresInitialData())
-    participant.writeData(mesh, written, ids, runner.interfaceData());
-  participant.initialize();
-  FluidRunner::Checkpoint saved = runner.checkpoint();
-  while (participant.isCouplingOngoing()) {
-    if (participant.requiresWritingCheckpoint()) saved = runner.checkpoint();
-    const double remaining = participant.getMaxTimeStepSize();
-    // The window's remainder, unless the setting is smaller; a remainder only a rounding error
-    // above the setting is taken whole, so no sliver step follows.
-    const double dt = remaining <= settings.timeStep * (1 + 1e-9) ? remaining : settings.timeStep;
-    participant.readData(mesh, "Displacement", ids, dt, displacement);
-    runner.setInterfaceDisplacement(displacement);
-    logStep(runner, runner.step(dt));
-    participant.writeData(mesh, written, ids, runner.interfaceData());
-    participant.advance(dt);
-    if (participant.requiresReadingCheckpoint()) runner.restore(saved);
-    else if (participant.isTimeWindowComplete()) runner.writeOutput();
-  }
-  participant.finalize();
+  CoupledFluid model(runner);
+  runtime::runCoupled(participant, model, mesh, ids);
 }
 
 } // namespace systole::fluid::ns

@@ -60,7 +60,7 @@ FluidRunner::FluidRunner(const FluidSceneSettings& settings, FluidMesh mesh) : s
       fields_ = std::make_unique<fem::XdmfWriter>(settings_.outputDir + "/fluid", out);
     if (!settings_.watchPoints.empty()) {
       std::vector<fem::WatchPoint> points;
-      for (const auto& [name, point] : settings_.watchPoints) points.push_back({name, point});
+      for (const auto& [name, x] : settings_.watchPoints) points.push_back({name, {x[0], x[1], x[2]}});
       std::vector<std::string> columns{"ux", "uy"};
       if (reference.dim == 3) columns.push_back("uz");
       columns.push_back("p");

@@ -1,6 +1,6 @@
 #include "fluid-solver/ns/FluidSceneSettings.hpp"
 
-#include <filesystem>
+#include "common/runtime/SceneVocabulary.hpp"
 
 namespace systole::fluid::ns {
 namespace {
@@ -84,19 +84,13 @@ Eigen::Vector3d WallMotion::at(const Eigen::Vector3d& x, int dim, double t) cons
   return r.norm() > 0 ? Eigen::Vector3d(s * r.normalized()) : Eigen::Vector3d::Zero();
 }
 
-FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, const std::string& model,
-                                            const std::string& sceneFile) {
-  FluidSceneSettings result;
-  const std::string mesh = settings.requiredString("mesh");
-  const std::filesystem::path base = std::filesystem::path(sceneFile).parent_path();
-  result.meshPath = mesh.empty() || std::filesystem::path(mesh).is_absolute()
-                        ? mesh
-                        : (base / mesh).lexically_normal().string();
-  auto& flow = result.flow;
+namespace {
+
+// Element, linearization and the nonlinear and linear solvers of the flow.
+void readFlow(const yaml::Settings& settings, const std::string& model, NavierStokesSettings& flow) {
   flow.model = model == "stokes" ? FlowModel::Stokes : FlowModel::NavierStokes;
   flow.density = settings.requiredNumber("density", Range::positive());
   flow.viscosity = settings.requiredNumber("viscosity", Range::positive());
-  result.timeStep = settings.number("time-step", 1e-3, Range::positive());
   flow.scheme = settings.child("time-scheme").choice({"bdf1", "bdf2"}, "bdf2") == "bdf1"
                     ? TimeScheme::Bdf1
                     : TimeScheme::Bdf2;
@@ -116,96 +110,115 @@ FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, cons
   flow.maxNonlinearIterations =
       static_cast<int>(settings.integer("max-nonlinear-iterations", 25, Range::atLeast(1)));
   flow.nonlinearTolerance = settings.number("nonlinear-tolerance", 1e-10, Range::positive());
-  result.linearSolverGiven = settings.child("linear-solver").present();
-  const std::string linear =
-      settings.child("linear-solver").choice({"direct", "lagged-lu", "fieldsplit", "ilu"}, "direct");
-  flow.linear.kind = linear == "fieldsplit"  ? LinearSolverKind::FieldSplit
-                     : linear == "ilu"       ? LinearSolverKind::Ilu
-                     : linear == "lagged-lu" ? LinearSolverKind::LaggedLu
-                                            : LinearSolverKind::Direct;
-  if (!p1 && flow.linear.kind == LinearSolverKind::Ilu)
-    settings.child("linear-solver").error("ilu needs element: p1p1 (Taylor-Hood's pressure block "
-                                          "is zero); use fieldsplit or direct");
-  flow.linear.relativeTolerance = settings.number("linear-tolerance", 1e-10, Range::positive());
-  flow.linear.extraOptions = settings.string("petsc-options", "");
+}
 
+// linear-solver: TYPE or {type, petsc-options, tolerance}; the top-level linear-tolerance and
+// petsc-options of older scenes still count when the block does not say otherwise.
+bool readLinear(const yaml::Settings& settings, LinearSolverSettings& linear, bool p1) {
+  const double tolerance = settings.number("linear-tolerance", 1e-10, Range::positive());
+  const std::string options = settings.string("petsc-options", "");
+  const yaml::Settings node = settings.child("linear-solver");
+  const runtime::LinearSolverBlock block = runtime::readLinearSolver(
+      node, {"direct", "lagged-lu", "fieldsplit", "ilu"}, "direct", tolerance);
+  linear.kind = block.type == "fieldsplit"  ? LinearSolverKind::FieldSplit
+                : block.type == "ilu"       ? LinearSolverKind::Ilu
+                : block.type == "lagged-lu" ? LinearSolverKind::LaggedLu
+                                            : LinearSolverKind::Direct;
+  if (!p1 && linear.kind == LinearSolverKind::Ilu)
+    node.error("ilu needs element: p1p1 (Taylor-Hood's pressure block is zero); use fieldsplit "
+               "or direct");
+  linear.relativeTolerance = block.tolerance;
+  linear.extraOptions = block.petscOptions.value_or(options);
+  return block.given;
+}
+
+void readMotion(const yaml::Settings& motion, MeshMotionSettings& result) {
+  if (!motion.present()) return;
+  const std::string method =
+      motion.child("method").choice({"harmonic", "biharmonic", "laplacian-smoothing"}, "harmonic");
+  result.method = method == "harmonic"     ? MeshMotionMethod::Harmonic
+                  : method == "biharmonic" ? MeshMotionMethod::Biharmonic
+                                           : MeshMotionMethod::LaplacianSmoothing;
+  result.stiffening = motion.number("stiffening", 1.0, Range::nonNegative());
+  result.incremental = motion.boolean("incremental", false);
+  if (result.incremental && result.method == MeshMotionMethod::LaplacianSmoothing)
+    motion.child("incremental").error("applies to method: harmonic or biharmonic");
+  result.tolerance = motion.number("tolerance", 1e-4, Range::positive());
+  result.maxSweeps = static_cast<int>(motion.integer("max-sweeps", 100000, Range::atLeast(1)));
+  motion.finish();
+}
+
+void readInitial(const yaml::Settings& initial, NavierStokesSettings& flow) {
+  if (!initial.present()) return;
+  const yaml::Settings velocity = initial.child("velocity");
+  if (velocity.present()) {
+    const auto v = velocity.numbers();
+    if (v.size() != 3) velocity.error("give the uniform initial velocity as [ux, uy, uz] (uz = 0 in 2D)");
+    else flow.initialVelocity = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  flow.initialPressure = initial.number("pressure", 0.0);
+  initial.finish();
+}
+
+std::optional<WallMotion> readWallMotion(const yaml::Settings& wall) {
+  if (!wall.present()) return std::nullopt;
+  WallMotion w;
+  w.group = wall.requiredString("group");
+  const yaml::Settings direction = wall.child("direction");
+  if (direction.isScalar()) {
+    direction.choice({"radial"}, "radial");
+  } else if (direction.present()) {
+    const auto v = direction.numbers();
+    if (v.size() != 3) direction.error("give `radial` or a vector [x, y, z]");
+    else w = {w.group, false, Eigen::Vector3d(v[0], v[1], v[2]).normalized(), 0, 1};
+  }
+  w.amplitude = wall.requiredNumber("amplitude");
+  w.period = wall.number("period", 1.0, Range::positive());
+  wall.finish();
+  return w;
+}
+
+void readOutput(const yaml::Settings& output, const std::string& ownMesh, FluidSceneSettings& result) {
+  if (!output.present()) return;
+  result.outputDir = output.string("dir", "out/fluid");
+  result.outputEvery = static_cast<int>(output.integer("every", 1, Range::atLeast(0)));
+  result.watchPoints = runtime::readWatchPoints(output.child("watch"), ownMesh);
+  const yaml::Settings forces = output.child("forces");
+  for (const auto& name : forces.keys()) {
+    const yaml::Settings groups = forces.child(name);
+    ForceOutput f{name, groups.strings(),
+                  groups.file() + ":" + std::to_string(groups.line()) + ": " + groups.path()};
+    if (!f.groups.empty()) result.forces.push_back(std::move(f));
+    else if (groups.isSequence()) groups.error("list the wall groups to sum, e.g. [cylinder, flag]");
+  }
+  output.finish();
+}
+
+} // namespace
+
+FluidSceneSettings FluidSceneSettings::read(const yaml::Settings& settings, const std::string& model,
+                                            const std::string& sceneFile, const std::string& ownMesh) {
+  FluidSceneSettings result;
+  const runtime::MeshFile mesh = runtime::readMeshFile(settings, sceneFile);
+  mesh.block.finish();
+  result.meshPath = mesh.path;
+  readFlow(settings, model, result.flow);
+  result.timeStep = settings.number("time-step", 1e-3, Range::positive());
+  result.linearSolverGiven =
+      readLinear(settings, result.flow.linear, result.flow.element == FlowElement::StabilizedP1);
   const yaml::Settings boundaries = settings.required("boundaries");
   for (const auto& group : boundaries.keys())
-    flow.boundaries.push_back(readBoundary(boundaries.child(group), group));
-
-  const yaml::Settings motion = settings.child("mesh-motion");
-  if (motion.present()) {
-    const std::string method =
-        motion.child("method").choice({"harmonic", "biharmonic", "laplacian-smoothing"}, "harmonic");
-    result.motion.method = method == "harmonic"     ? MeshMotionMethod::Harmonic
-                           : method == "biharmonic" ? MeshMotionMethod::Biharmonic
-                                                    : MeshMotionMethod::LaplacianSmoothing;
-    result.motion.stiffening = motion.number("stiffening", 1.0, Range::nonNegative());
-    result.motion.incremental = motion.boolean("incremental", false);
-    if (result.motion.incremental && result.motion.method == MeshMotionMethod::LaplacianSmoothing)
-      motion.child("incremental").error("applies to method: harmonic or biharmonic");
-    result.motion.tolerance = motion.number("tolerance", 1e-4, Range::positive());
-    result.motion.maxSweeps = static_cast<int>(motion.integer("max-sweeps", 100000, Range::atLeast(1)));
-    motion.finish();
-  }
-  const yaml::Settings interface = settings.child("interface");
-  if (interface.present()) {
-    result.interfaceGroup = interface.requiredString("group");
-    const std::string data =
-        interface.child("write").choice({"pressure", "traction", "force"}, "pressure");
-    result.interfaceData = data == "traction" ? InterfaceData::Traction
-                           : data == "force"  ? InterfaceData::Force
-                                              : InterfaceData::Pressure;
-    interface.finish();
-  }
-  const yaml::Settings initial = settings.child("initial");
-  if (initial.present()) {
-    const yaml::Settings velocity = initial.child("velocity");
-    if (velocity.present()) {
-      const auto v = velocity.numbers();
-      if (v.size() != 3) velocity.error("give the uniform initial velocity as [ux, uy, uz] (uz = 0 in 2D)");
-      else flow.initialVelocity = Eigen::Vector3d(v[0], v[1], v[2]);
-    }
-    flow.initialPressure = initial.number("pressure", 0.0);
-    initial.finish();
-  }
-  const yaml::Settings wall = settings.child("wall-motion");
-  if (wall.present()) {
-    WallMotion w;
-    w.group = wall.requiredString("group");
-    const yaml::Settings direction = wall.child("direction");
-    if (direction.isScalar()) {
-      direction.choice({"radial"}, "radial");
-    } else if (direction.present()) {
-      const auto v = direction.numbers();
-      if (v.size() != 3) direction.error("give `radial` or a vector [x, y, z]");
-      else w = {w.group, false, Eigen::Vector3d(v[0], v[1], v[2]).normalized(), 0, 1};
-    }
-    w.amplitude = wall.requiredNumber("amplitude");
-    w.period = wall.number("period", 1.0, Range::positive());
-    wall.finish();
-    result.wallMotion = w;
-  }
-  const yaml::Settings output = settings.child("output");
-  if (output.present()) {
-    result.outputDir = output.string("dir", "out/fluid");
-    result.outputEvery = static_cast<int>(output.integer("every", 1, Range::atLeast(0)));
-    const yaml::Settings watch = output.child("watch");
-    for (const auto& name : watch.keys()) {
-      const auto v = watch.child(name).numbers();
-      if (v.size() != 3) watch.child(name).error("a watch point is [x, y, z]");
-      else result.watchPoints[name] = Eigen::Vector3d(v[0], v[1], v[2]);
-    }
-    const yaml::Settings forces = output.child("forces");
-    for (const auto& name : forces.keys()) {
-      const yaml::Settings groups = forces.child(name);
-      ForceOutput f{name, groups.strings(),
-                    groups.file() + ":" + std::to_string(groups.line()) + ": " + groups.path()};
-      if (!f.groups.empty()) result.forces.push_back(std::move(f));
-      else if (groups.isSequence()) groups.error("list the wall groups to sum, e.g. [cylinder, flag]");
-    }
-    output.finish();
-  }
+    result.flow.boundaries.push_back(readBoundary(boundaries.child(group), group));
+  readMotion(settings.child("mesh-motion"), result.motion);
+  const runtime::InterfaceBlock interface = runtime::readInterface(
+      settings.child("interface"), "write", {"pressure", "traction", "force"}, "pressure");
+  result.interfaceGroup = interface.group;
+  result.interfaceData = interface.data == "traction" ? InterfaceData::Traction
+                         : interface.data == "force"  ? InterfaceData::Force
+                                                      : InterfaceData::Pressure;
+  readInitial(settings.child("initial"), result.flow);
+  result.wallMotion = readWallMotion(settings.child("wall-motion"));
+  readOutput(settings.child("output"), ownMesh, result);
   settings.finish();
   settings.errors().throwIfAny();
   return result;

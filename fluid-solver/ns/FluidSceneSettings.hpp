@@ -2,7 +2,8 @@
 // The `settings:` of a navier-stokes or stokes participant, read and checked from a scene:
 //
 //   settings:
-//     mesh: ../meshes/fluid/tube.geo   # .msh (format 4) or .geo (meshed on load); relative to the scene
+//     mesh: ../meshes/fluid/tube.geo   # .msh (format 4) or .geo (meshed on load); relative to the
+//                                       # scene; or {file: ...} (common/runtime/SceneVocabulary.hpp)
 //     density: 1000                     # ρ [kg/m³]
 //     viscosity: 0.004                  # μ [Pa s]
 //     time-step: 1.0e-3                 # [s]; steps are cut to the coupling window
@@ -12,13 +13,15 @@
 //     linearization: newton             # newton | picard | semi-implicit (one linear solve per
 //                                       # step); default newton, semi-implicit for p1p1, which
 //                                       # rejects newton
-//     linear-solver: lagged-lu          # direct (MUMPS) | lagged-lu (GMRES on an earlier MUMPS
+//     linear-solver: lagged-lu          # or {type: lagged-lu, petsc-options: "", tolerance: 1e-10}
+//                                       # direct (MUMPS) | lagged-lu (GMRES on an earlier MUMPS
 //                                       # LU, PetscLinearSolver.hpp) | fieldsplit (Schur + hypre)
 //                                       # | ilu (GMRES + ILU(0), p1p1 only); default: on triangles
 //                                       # lagged-lu (taylor-hood) or direct (p1p1); on tetrahedra
 //                                       # fieldsplit (taylor-hood, measured 2.6x faster on the
 //                                       # 4 708-tet bench pipe) or ilu (p1p1, bench/fluid)
-//     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor"
+//     petsc-options: ""                 # extra PETSc options, e.g. "-ksp_monitor" (the block's win)
+//     linear-tolerance: 1e-10           # relative (the block's tolerance wins)
 //     boundaries:                       # one entry per boundary physical group
 //       inlet:  {type: velocity-inlet, profile: parabolic, peak: 0.3,
 //                time: {type: ramp, duration: 0.1}}         # or sine/table/constant
@@ -29,11 +32,14 @@
 //                                                            # incremental: true (on the previous
 //                                                            # step's mesh); large motion: biharmonic
 //                                                            # with stiffening 0 (MeshMotion.hpp)
-//     interface: {group: wall, write: pressure}              # coupled runs: pressure | traction
+//     interface: {group: wall, write: pressure}              # or interface: wall (pressure)
+//                                                            # coupled runs: pressure | traction
 //                                                            # | force (below)
 //     wall-motion: {group: wall, direction: radial, amplitude: 1e-4, period: 1.0}  # standalone
-//     output: {dir: out/fluid, every: 10, watch: {mid: [0, 0, 0.05]},
+//     output: {dir: out/fluid, every: 10, watch: [{name: mid, point: [0, 0, 0.05]}],
 //              forces: {obstacle: [cylinder, flag], flag: [flag]}}
+//                                    # dir moves under $SYSTOLE_OUTPUT_DIR when that is set; watch
+//                                    # as the scene's output.watch (the map {mid: [x, y, z]} too)
 //
 // A standalone run (systole-fluid --standalone) ends at the scene's time.end.
 //
@@ -52,11 +58,11 @@
 //
 // Boundary types: wall, velocity-inlet, pressure-inlet, traction-free, pressure-outlet,
 // resistance, windkessel, symmetry. Unknown keys are rejected with the nearest known one.
+#include "common/runtime/SceneVocabulary.hpp"
 #include "common/yaml/Settings.hpp"
 #include "fluid-solver/ns/MeshMotion.hpp"
 #include "fluid-solver/ns/NavierStokesSettings.hpp"
 
-#include <map>
 #include <optional>
 #include <string>
 
@@ -97,14 +103,16 @@ struct FluidSceneSettings {
   std::optional<WallMotion> wallMotion;
   std::string outputDir;
   int outputEvery = 0; ///< 0: no field output
-  std::map<std::string, Eigen::Vector3d> watchPoints;
+  std::vector<runtime::WatchPoint> watchPoints;
   std::vector<ForceOutput> forces; ///< groups checked against the mesh by FluidRunner
   bool linearSolverGiven = false; ///< false: FluidRunner picks by the mesh's dimension
+  double endTime = 0; ///< standalone runs: the scene's time.end [s]
 
-  /// Reads participants.<name>.settings; `model` is navier-stokes or stokes. Records every
-  /// problem in the scene's error list and throws them together (ConfigError).
+  /// Reads participants.<name>.settings; `model` is navier-stokes or stokes; `ownMesh` the
+  /// participant's mesh, the one a watch point may name ("": any). Records every problem in the
+  /// scene's error list and throws them together (ConfigError).
   static FluidSceneSettings read(const yaml::Settings& settings, const std::string& model,
-                                 const std::string& sceneFile);
+                                 const std::string& sceneFile, const std::string& ownMesh = "");
 };
 
 } // namespace systole::fluid::ns

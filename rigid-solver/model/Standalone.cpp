@@ -1,6 +1,7 @@
 #include "Standalone.hpp"
 
 #include "Trajectory.hpp"
+#include "common/runtime/RunDirectory.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -31,7 +32,7 @@ StandaloneRun loadStandalone(const std::string& scenePath, const std::string& pa
   const yaml::Settings scene = yaml::Settings::loadFile(scenePath);
   StandaloneRun run;
   readTime(scene.required("time"), run);
-  run.outputDirectory = outputDirectory(scene);
+  run.outputDirectory = runtime::RunDirectory::ofScene(scene).path();
   // fromScene throws the errors of the whole document, the time section's included.
   run.settings = RigidSettings::fromScene(scene, participant);
   return run;

@@ -3,7 +3,6 @@
 #include "common/Error.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
 namespace systole::rigid {
@@ -43,13 +42,6 @@ void TrajectoryWriter::write(const RigidSystem& system) {
     // Flushed per row: a coupled run that dies mid-way still leaves a readable trajectory.
     files_[b]->flush();
   }
-}
-
-std::string outputDirectory(const yaml::Settings& scene) {
-  if (const char* env = std::getenv("SYSTOLE_OUTPUT_DIR"); env && *env) return env;
-  const std::string name = scene.child("scene").string("");
-  const std::string fallback = name.empty() ? "out" : "out/" + name;
-  return scene.child("output").child("dir").string(fallback);
 }
 
 } // namespace systole::rigid

@@ -35,8 +35,4 @@ private:
   std::vector<std::unique_ptr<std::ofstream>> files_;
 };
 
-/// Where a run writes: $SYSTOLE_OUTPUT_DIR if set, else the scene's output.dir, else out/<scene>
-/// (relative paths from the working directory), as the coupler does.
-std::string outputDirectory(const yaml::Settings& scene);
-
 } // namespace systole::rigid

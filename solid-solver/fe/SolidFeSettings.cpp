@@ -1,9 +1,9 @@
 #include "solid-solver/fe/SolidFeSettings.hpp"
 
 #include "common/Error.hpp"
+#include "common/runtime/SceneVocabulary.hpp"
 #include "common/yaml/SceneParticipant.hpp"
 
-#include <filesystem>
 
 namespace systole::solid {
 namespace {
@@ -81,7 +81,67 @@ std::string dataNameOf(SurfaceLoadKind kind) {
   return "?";
 }
 
-SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const std::string& participant) {
+namespace {
+
+void readMesh(const Settings& s, const std::string& sceneFile, SolidFeSettings& r) {
+  const runtime::MeshFile mesh = runtime::readMeshFile(s, sceneFile);
+  mesh.requireExisting();
+  r.meshFile = mesh.path;
+  if (!mesh.block.isMap()) return; // mesh: FILE, order 1, the file's own size
+  r.meshOrder = static_cast<int>(mesh.block.integer("order", 1, Range::between(1, 2)));
+  r.meshSize = mesh.block.number("size", 0.0, Range::nonNegative());
+  mesh.block.finish();
+}
+
+void readSolvers(const Settings& s, SolidFeSettings& r) {
+  const Settings statics = s.child("static");
+  r.loadSteps = static_cast<int>(statics.integer("load-steps", 1, Range::atLeast(1)));
+  statics.finish();
+  const Settings newton = s.child("newton");
+  auto& options = r.integrator.newton;
+  options.maxIterations = static_cast<int>(newton.integer("max-iterations", 30, Range::atLeast(1)));
+  options.residualTolerance = newton.number("residual-tolerance", 1e-8, Range::positive());
+  options.incrementTolerance = newton.number("increment-tolerance", 1e-8, Range::positive());
+  options.tangentReuse = newton.number("tangent-reuse", options.tangentReuse, Range::between(0, 0.9));
+  const std::string loadStiffness =
+      newton.child("load-stiffness").choice({"auto", "full", "symmetric", "off"}, "auto");
+  newton.finish();
+  auto& linear = r.integrator.linearSolver;
+  const runtime::LinearSolverBlock block =
+      runtime::readLinearSolver(s.child("linear-solver"), {"cholmod", "umfpack", "petsc"}, "cholmod");
+  linear.kind = block.type;
+  linear.petscOptions = block.petscOptions.value_or(linear.petscOptions);
+  r.integrator.loadStiffness = loadStiffnessFromName(loadStiffness, linear.kind);
+}
+
+// interface: GROUP or {group, read: DATA}; the top-level read-data of older scenes still counts.
+void readInterface(const Settings& s, bool coupled, SolidFeSettings& r) {
+  const std::vector<std::string> data{"Pressure", "Traction", "Force"};
+  const Settings interface = s.child("interface");
+  const runtime::InterfaceBlock block = runtime::readInterface(interface, "read", data, "Pressure");
+  const Settings readData = s.child("read-data");
+  if (block.dataGiven && readData.present())
+    readData.error("give the read data once, as interface: {group: ..., read: ...}");
+  r.interfaceGroup = block.group;
+  r.readData = readDataFromName(block.dataGiven ? block.data : readData.choice(data, "Pressure"));
+  if (coupled && r.interfaceGroup.empty())
+    interface.error("name the boundary group coupled to the fluid, e.g. interface: {group: "
+                    "interface, read: Force}");
+}
+
+void readOutput(const Settings& output, const std::string& participant, const std::string& ownMesh,
+                SolidFeSettings& r) {
+  r.outputDir = output.string("dir", "out/" + participant);
+  r.fieldsEvery = static_cast<int>(output.integer("fields-every", 1, Range::atLeast(0)));
+  for (const auto& [name, x] : runtime::readWatchPoints(output.child("watch"), ownMesh))
+    r.watch.push_back({name, Eigen::Vector3d(x[0], x[1], x[2])});
+  output.finish();
+}
+
+} // namespace
+
+SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const std::string& participant,
+                                           bool coupled) {
   const SceneParticipant entry = findSceneParticipant(scene, participant);
   SolidFeSettings r;
   if (!requireModel(entry, "solid-fe", "systole-solid")) {
@@ -89,19 +149,7 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
     return r;
   }
   const Settings& s = entry.settings;
-  const Settings mesh = s.required("mesh");
-  // Relative to the scene file, as the fluid's mesh: a scene runs from any directory.
-  const std::string file = mesh.requiredString("file");
-  const std::filesystem::path base = std::filesystem::path(scene.file()).parent_path();
-  r.meshFile = file.empty() || std::filesystem::path(file).is_absolute()
-                   ? file
-                   : (base / file).lexically_normal().string();
-  if (!file.empty() && !std::filesystem::is_regular_file(r.meshFile))
-    mesh.child("file").error("no file " + r.meshFile + " (a relative path is taken from the scene "
-                             "file's directory)");
-  r.meshOrder = static_cast<int>(mesh.integer("order", 1, Range::between(1, 2)));
-  r.meshSize = mesh.number("size", 0.0, Range::nonNegative());
-  mesh.finish();
+  readMesh(s, scene.file(), r);
   readMaterial(s.child("material"), r);
   for (const Settings& bc : s.child("boundary").elements()) {
     r.boundary.push_back({bc.requiredString("group"), bc.child("type").choice({"fixed", "symmetry"}, "fixed")});
@@ -109,38 +157,9 @@ SolidFeSettings SolidFeSettings::fromScene(const yaml::Settings& scene, const st
   }
   readLoads(s.child("loads"), r);
   readTime(s.child("time"), r);
-  const Settings statics = s.child("static");
-  r.loadSteps = static_cast<int>(statics.integer("load-steps", 1, Range::atLeast(1)));
-  statics.finish();
-  const Settings newton = s.child("newton");
-  r.integrator.newton.maxIterations = static_cast<int>(newton.integer("max-iterations", 30, Range::atLeast(1)));
-  r.integrator.newton.residualTolerance = newton.number("residual-tolerance", 1e-8, Range::positive());
-  r.integrator.newton.incrementTolerance = newton.number("increment-tolerance", 1e-8, Range::positive());
-  r.integrator.newton.tangentReuse =
-      newton.number("tangent-reuse", r.integrator.newton.tangentReuse, Range::between(0, 0.9));
-  const std::string loadStiffness =
-      newton.child("load-stiffness").choice({"auto", "full", "symmetric", "off"}, "auto");
-  newton.finish();
-  const Settings linear = s.child("linear-solver");
-  r.integrator.linearSolver.kind = linear.child("type").choice({"cholmod", "umfpack", "petsc"}, "cholmod");
-  r.integrator.loadStiffness = loadStiffnessFromName(loadStiffness, r.integrator.linearSolver.kind);
-  r.integrator.linearSolver.petscOptions =
-      linear.string("petsc-options", r.integrator.linearSolver.petscOptions);
-  linear.finish();
-  r.interfaceGroup = s.string("interface", "");
-  r.readData = readDataFromName(s.child("read-data").choice({"Pressure", "Traction", "Force"}, "Pressure"));
-  const Settings output = s.child("output");
-  r.outputDir = output.string("dir", "out/" + participant);
-  r.fieldsEvery = static_cast<int>(output.integer("fields-every", 1, Range::atLeast(0)));
-  for (const Settings& w : output.child("watch").elements()) {
-    const std::vector<double> p = w.child("point").numbers();
-    fem::WatchPoint point{w.requiredString("name"), Eigen::Vector3d::Zero()};
-    if (p.size() < 2 || p.size() > 3) w.child("point").error("give 2 or 3 coordinates [m]");
-    for (std::size_t k = 0; k < p.size() && k < 3; ++k) point.point[k] = p[k];
-    w.finish();
-    r.watch.push_back(point);
-  }
-  output.finish();
+  readSolvers(s, r);
+  readInterface(s, coupled, r);
+  readOutput(s.child("output"), participant, entry.mesh, r);
   s.finish();
   const Settings time = scene.child("time");
   r.timeStep = time.number("window", 0.0, Range::nonNegative());

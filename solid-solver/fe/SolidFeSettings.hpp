@@ -16,9 +16,12 @@
 //              tangent-reuse: 0.1}     # dynamic steps keep the factored tangent while each
 //                                      # iteration cuts the residual 10x (0: new every iteration)
 //     linear-solver: {type: cholmod, petsc-options: "-ksp_type cg -pc_type hypre"}  # | umfpack | petsc
-//     interface: interface      # coupling: the boundary group whose nodes are exchanged
-//     read-data: Pressure       # coupling: Pressure | Traction | Force, read at those nodes
+//                               # or linear-solver: cholmod
+//     interface: {group: interface, read: Pressure}  # coupling: the boundary group whose nodes
+//                               # are exchanged and what is read there: Pressure | Traction |
+//                               # Force (or interface: GROUP and read-data: DATA)
 //     output: {dir: out/x, fields-every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}
+//                               # the keys every solver shares: common/runtime/SceneVocabulary.hpp
 //
 // Loads: a `pressure` in loads.surface follows the deformed surface unless `follower: false`
 // (always the reference surface with linear-elastic); a `traction` there is dead, per REFERENCE
@@ -27,8 +30,9 @@
 // per DEFORMED area, ∫ N t da (what a fluid writes); Force [N; N/m in 2D] as nodal forces added
 // to f_ext as they are (what a conservative mapping or convert: pressure-to-force delivers).
 //
-// The mesh path is relative to the scene file's directory (as the fluid's); output.dir to the
-// directory the solver runs in (the repository root for scripts/run).
+// The mesh path is relative to the scene file's directory (as the fluid's; `mesh: FILE` is
+// {file: FILE}); output.dir to the directory the solver runs in (the repository root for
+// scripts/run), moved under $SYSTOLE_OUTPUT_DIR when that is set.
 #include "common/fem/LinearSolver.hpp"
 #include "common/fem/WatchPoints.hpp"
 #include "common/yaml/Settings.hpp"
@@ -71,8 +75,10 @@ struct SolidFeSettings {
   double timeStep = 0, endTime = 0;
 
   /// Reads participants.<participant>.settings and the scene's time section; throws ConfigError
-  /// with every problem found ("<file>:<line>: <key>: ...").
-  static SolidFeSettings fromScene(const yaml::Settings& scene, const std::string& participant);
+  /// with every problem found ("<file>:<line>: <key>: ..."). `coupled`: the interface group is
+  /// required (the coupled run's check, made by --check as well).
+  static SolidFeSettings fromScene(const yaml::Settings& scene, const std::string& participant,
+                                   bool coupled = false);
 };
 
 /// "Pressure", "Traction", "Force" (the coupler's data names) and back.

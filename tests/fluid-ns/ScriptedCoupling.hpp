@@ -1,5 +1,6 @@
 #pragma once
-// A stand-in for systole::Participant in tests of the coupled loop (FluidRunLoops.hpp).
+// A stand-in for systole::Participant in tests of the coupled loop (FluidRunLoops.hpp,
+// common/runtime/CoupledRun.hpp).
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -42,6 +43,7 @@ struct ScriptedCoupling {
     edges = ids;
   }
   bool requiresInitialData() const { return false; }
+  int getDataDimensions(const std::string&, const std::string&) const { return 3; }
   void writeData(const std::string&, const std::string& name, const std::vector<std::int32_t>&,
                  const std::vector<double>& values) {
     writtenName = name;
