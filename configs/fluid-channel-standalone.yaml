@@ -40,4 +40,6 @@ participants:
       output:
         dir: out/fluid-channel-standalone
         every: 5
-        watch: {mid: [0.05, 0.005, 0], outlet: [0.1, 0.005, 0]}
+        watch:
+          - {name: mid, point: [0.05, 0.005, 0]}
+          - {name: outlet, point: [0.1, 0.005, 0]}

@@ -64,8 +64,7 @@ participants:
       # the swing (0.6 Hz, ωΔt 0.04) as it is. Measured: tip peak 0.1919 m at 0.69 s (Newmark,
       # the wiggle on top) against 0.1923 m at 0.73 s, and 2.0 instead of 2.4 iterations/window.
       time: {scheme: generalized-alpha, spectral-radius: 0}
-      interface: interface
-      read-data: Force
+      interface: {group: interface, read: Force}
       output: {dir: out/perpendicular-flap/solid, fields-every: 10}
 
 coupling:

@@ -68,8 +68,7 @@ participants:
       material: {law: saint-venant-kirchhoff, young-modulus: 1.4e6, poisson: 0.4, density: 1000}
       boundary: [{group: clamp, type: fixed}]
       time: {scheme: newmark}
-      interface: interface
-      read-data: Force
+      interface: {group: interface, read: Force}
       output: {dir: out/turek-hron-fsi1/solid, fields-every: 20}
 
 coupling:

@@ -59,8 +59,7 @@ participants:
       material: {law: saint-venant-kirchhoff, young-modulus: 5.6e6, poisson: 0.4, density: 1000}
       boundary: [{group: clamp, type: fixed}]
       time: {scheme: newmark}
-      interface: interface
-      read-data: Force
+      interface: {group: interface, read: Force}
       output: {dir: out/turek-hron-fsi3/solid, fields-every: 50}
 
 coupling:

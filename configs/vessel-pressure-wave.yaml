@@ -75,7 +75,12 @@ participants:
       output:
         dir: out/vessel-pressure-wave/fluid
         every: 10
-        watch: {p10: [0, 0, 0.01], p17: [0, 0, 0.0175], p25: [0, 0, 0.025], p32: [0, 0, 0.0325], p40: [0, 0, 0.04]}
+        watch:
+          - {name: p10, point: [0, 0, 0.01]}
+          - {name: p17, point: [0, 0, 0.0175]}
+          - {name: p25, point: [0, 0, 0.025]}
+          - {name: p32, point: [0, 0, 0.0325]}
+          - {name: p40, point: [0, 0, 0.04]}
   Solid:
     solver: systole-solid
     model: solid-fe
@@ -85,8 +90,7 @@ participants:
       material: {law: linear-elastic, young-modulus: 3.0e5, poisson: 0.3, density: 1200}
       boundary: [{group: ends, type: fixed}]
       time: {scheme: generalized-alpha, spectral-radius: 0}
-      interface: inner
-      read-data: Traction
+      interface: {group: inner, read: Traction}
       output: {dir: out/vessel-pressure-wave/solid, fields-every: 10}
 
 coupling:
