@@ -128,7 +128,6 @@ Coupler::Coupler(const config::Scene& scene, std::string token)
 int Coupler::run() {
   const auto start = std::chrono::steady_clock::now();
   const runtime::RunDirectory run = config::runDirectory(scene_.output);
-  const std::string outDir = run.path();
   fs::create_directories(run.internalDirectory());
 
   transport::Inbox inbox; // before the IoThread, which delivers into it until it is gone
@@ -145,7 +144,7 @@ int Coupler::run() {
     int ranks = 0;
     for (const auto& [name, p] : scene_.participants) ranks += p.ranks;
     if (!std::getenv("OMPI_MCA_pmix_server_uri")) {
-      const std::string uri = transport::ompiServerUriPath(outDir);
+      const std::string uri = transport::ompiServerUriPath(run.path());
       ompiServer.emplace(uri, run.internalDirectory() + "/ompi-server.log", 10.0);
       transport::useOmpiServer(uri);
     }
@@ -185,9 +184,9 @@ int Coupler::run() {
     std::map<std::string, const mesh::Mesh*> meshes;
     for (const auto& [name, p] : scene_.participants)
       for (const auto& m : p.meshes) meshes[m] = &hub.mesh(m);
-    io::IterationLog iterations(outDir + "/iterations.csv");
-    io::TimingLog timing(outDir + "/timing.csv", !config::isSerial(scene_.coupling.scheme));
-    io::WatchPoints watch(scene_.output, outDir, data, meshes);
+    io::IterationLog iterations(run.path() + "/iterations.csv");
+    io::TimingLog timing(run.path() + "/timing.csv", !config::isSerial(scene_.coupling.scheme));
+    io::WatchPoints watch(scene_.output, run.path(), data, meshes);
     Reporter reporter(iterations, timing, watch, scene_.output.every);
     const long unconverged = scheme::makeScheme(scene_, data, hub, reporter)->run();
     hub.finish(scene_.coupler.peerTimeout);
@@ -199,7 +198,7 @@ int Coupler::run() {
     std::fflush(stdout);
     log::info("done: ", scene_.time.windows, " windows, ", reporter.totalIterations,
               " iterations (", static_cast<double>(reporter.totalIterations) / scene_.time.windows,
-              " per window), ", unconverged, " unconverged, ", wall, " s; outputs in ", outDir);
+              " per window), ", unconverged, " unconverged, ", wall, " s; outputs in ", run.path());
     log::info(timing.split());
     listener.stop();
     return 0;
