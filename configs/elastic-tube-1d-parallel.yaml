@@ -6,7 +6,7 @@
 # The wall (tube-wall-1d) is pointwise, so each rank solves its share alone. The fluid
 # (tube-1d) is one coupled Newton solve of 100 cells (well under a millisecond): its ranks
 # gather the whole cross-section and solve the whole tube redundantly. The results are bitwise
-# those of the 1-rank scene (tests/integration/test_parallel.cpp).
+# those of the 1-rank scene (tests/integration/ParallelTest.cpp).
 #
 #     scripts/run configs/elastic-tube-1d-parallel.yaml
 #
@@ -65,7 +65,7 @@ coupling:
     reuse-windows: 8
     filter: {type: qr2, limit: 1.0e-3}
     # For much softer walls or smaller windows, add `complement-relaxation: 0.05` (relaxes the
-    # part of the residual the columns do not span yet; see tests/stability/test_tube_grid.cpp).
+    # part of the residual the columns do not span yet; see tests/stability/TubeGridTest.cpp).
 
 output:
   dir: out/elastic-tube-1d-parallel

@@ -69,7 +69,7 @@ coupling:
     reuse-windows: 8
     filter: {type: qr2, limit: 1.0e-3}
     # For much softer walls or smaller windows, add `complement-relaxation: 0.05` (relaxes the
-    # part of the residual the columns do not span yet; see tests/stability/test_tube_grid.cpp).
+    # part of the residual the columns do not span yet; see tests/stability/TubeGridTest.cpp).
 
 output:
   dir: out/elastic-tube-1d

@@ -1,6 +1,6 @@
 # The solver dummies of solverdummies.yaml, each participant on 2 MPI ranks: every rank registers
 # half of the interface mesh, the coupler maps across the whole of it. The coupled results are
-# bitwise those of the serial scene (tests/integration/test_parallel.cpp).
+# bitwise those of the serial scene (tests/integration/ParallelTest.cpp).
 #   scripts/run configs/solverdummies-parallel.yaml
 scene: solverdummies
 time: {window: 0.1, end: 1.0}

@@ -8,7 +8,7 @@ target_link_libraries(systole_rigid_models PUBLIC systole_common Eigen3::Eigen)
 add_executable(systole-rigid main.cpp CoupledRun.cpp)
 target_link_libraries(systole-rigid PRIVATE systole_rigid_models systole_adapter)
 
-# The "fluid" of tests/integration/test_rigid_coupled.cpp: a pressure that depends analytically on
+# The "fluid" of tests/integration/RigidCoupledTest.cpp: a pressure that depends analytically on
 # the plate angle it reads back from the displacement.
 add_executable(systole-rigid-pressure-dummy examples/pressure_dummy.cpp)
 target_link_libraries(systole-rigid-pressure-dummy PRIVATE systole_rigid_models systole_adapter)

@@ -6,7 +6,7 @@
 // (Radon), 14 on the tetrahedron (Walkington), instead of the collapsed product's 16 and 125, as
 // assembly cost is proportional to the points — and collapsed (Duffy) Gauss–Legendre products
 // otherwise. Every rule is checked against the exact monomial integrals in
-// tests/fem/QuadratureTest.cpp.
+// tests/common/fem/QuadratureTest.cpp.
 #include "common/fem/CellType.hpp"
 
 #include <Eigen/Dense>

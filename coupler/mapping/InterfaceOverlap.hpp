@@ -17,7 +17,7 @@
 // inscribed in one circle, each chord spanning an angle theta < pi, are at most tan(theta / 4) / 2
 // < 0.5 chord lengths apart: 0.098 for 8 chords per circle, 0.0098 for 80 (about h / (8 R) for
 // h << R). Measured on non-matching meshes of one surface (tests/coupler/mapping/
-// test_InterfaceOverlap.cpp): 2D arcs and circles, 40/57 .. 8/11 edges, 0.0037 .. 0.099; 3D
+// InterfaceOverlapTest.cpp): 2D arcs and circles, 40/57 .. 8/11 edges, 0.0037 .. 0.099; 3D
 // cylinder quads against unstructured triangles both ways and two sphere triangulations,
 // 0.008 .. 0.040. The mistakes of the same file: millimetres or centimetres 17 .. 24 (the size
 // there is the mis-scaled mesh's own spacing, scaled too), mirrored 27 .. 131, the wrong wall of

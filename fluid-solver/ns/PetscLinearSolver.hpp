@@ -13,7 +13,7 @@
 //                [A B^T; B 0]: the velocity block by one hypre BoomerAMG V-cycle, the Schur complement
 //                by BoomerAMG on its "selfp" approximation B diag(A)^-1 B^T (the pressure Laplacian
 //                that dominates at the time steps of pulsatile flow). Iteration counts stay bounded
-//                as the mesh is refined; measured in tests/fluid-ns.
+//                as the mesh is refined; measured in tests/fluid-solver/ns.
 //   ilu:         GMRES preconditioned by ILU(0) of the whole matrix (reverse Cuthill–McKee
 //                order): no setup beyond one factorization, fast for the stabilized P1 system at
 //                small time steps, where the mass matrix dominates; needs a nonzero pressure

@@ -10,7 +10,7 @@
 //
 // c = advecting − w is the convecting velocity relative to the mesh; the viscous part of r_M,
 // −μΔu, vanishes on P1 cells (the known inconsistency of P1 PSPG: the pressure converges at first
-// order, measured in tests/fluid-ns/StabilizedP1Test.cpp). Per cell, with the metric G = Σ_a ∇λ_a ∇λ_aᵀ of the barycentric
+// order, measured in tests/fluid-solver/ns/StabilizedP1Test.cpp). Per cell, with the metric G = Σ_a ∇λ_a ∇λ_aᵀ of the barycentric
 // gradients, ν = μ/ρ and c̄ the cell mean of c:
 //   τ_M = (4/Δt² + c̄·G c̄ + 36 ν² G:G)^(−1/2),   τ_C = 1 / (τ_M tr G).
 // Every stabilizing term is a multiple of the strong residual or of ∇·u, so constant states keep

@@ -9,7 +9,7 @@
 // from earlier levels, nodal; w is the mesh velocity. This non-conservative ALE form integrates on
 // the mesh at the new time level; a constant velocity field has zero gradient, zero nodal time
 // derivative and therefore zero residual on any mesh motion: the discrete geometric conservation
-// law holds exactly for constant states (tested in tests/fluid-ns). The viscous term is in
+// law holds exactly for constant states (tested in tests/fluid-solver/ns). The viscous term is in
 // Laplacian form, whose natural condition (μ ∂u/∂n − p n = 0) is the do-nothing outflow that
 // Poiseuille flow satisfies; on no-slip walls it gives the same force as the symmetric form.
 //

@@ -7,7 +7,7 @@
 // 11.8 ms, flap 2.4 → 2.1 ms; what is left is mostly the scatter and zeroing the matrix (perf:
 // this kernel 2.6 % of a lagged-lu step, the cell loop 4.9 %, memset 3.3 %). The tables are
 // integrated once by the same degree-5 rule, which is exact for all of them, so both kernels
-// agree to round-off (tests/fluid-ns).
+// agree to round-off (tests/fluid-solver/ns).
 #include "fluid-solver/ns/CellKernel.hpp"
 
 #include <Eigen/Dense>

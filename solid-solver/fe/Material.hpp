@@ -10,7 +10,7 @@
 // from entries 1 + O(H) and keeps only about 1e-16/|E| of a small strain's digits: a round-off
 // floor under Newton's residual, absolute (2.7e-11 N/m on the Turek-Hron flag), so small loads
 // never reach the relative tolerance (at a 1 Pa traction: 3e-10 of the force scale; from H,
-// 2e-15; tests/solid-fe/StrainRoundOffTest.cpp).
+// 2e-15; tests/solid-solver/fe/StrainRoundOffTest.cpp).
 #include <Eigen/Dense>
 
 #include <string>

@@ -1,4 +1,4 @@
-/* The C half of test_CApi.cpp: one participant's whole run through the C API, in C, so that the
+/* The C half of CApiTest.cpp: one participant's whole run through the C API, in C, so that the
  * header compiles as C and every call is made the way a C solver makes it. Each window is done in
  * two half steps (subcycling). What the queries answered lands in `trace`:
  *   "v<vertices> d<dimensions> c<complete>;" after initialize, then per step

@@ -1,6 +1,6 @@
 #include "ChildProcess.hpp"
 #include "Supervisor.hpp"
-#include "TestSupport.hpp"
+#include "tests/launcher/TestSupport.hpp"
 #include "common/Error.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 #include "ExecutableResolver.hpp"
-#include "TestSupport.hpp"
+#include "tests/launcher/TestSupport.hpp"
 #include "common/Error.hpp"
 
 #include <catch2/catch.hpp>

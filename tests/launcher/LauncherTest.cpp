@@ -1,8 +1,8 @@
 // The whole orchestration, with shell scripts standing in for the coupler and the solvers. Every
 // script ends by itself within 20 s, so even a broken launcher cannot hang these tests for long.
 #include "Launcher.hpp"
-#include "TestSupport.hpp"
-#include "../support/Csv.hpp"
+#include "tests/launcher/TestSupport.hpp"
+#include "tests/support/Csv.hpp"
 
 #include <catch2/catch.hpp>
 #include <chrono>

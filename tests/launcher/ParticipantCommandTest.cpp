@@ -1,7 +1,7 @@
 // A participant with ranks: N runs as its own mpirun job; over mpi-port the run shares the
 // coupler's ompi-server, but its --check must not (the server's URI does not exist yet).
 #include "ParticipantCommand.hpp"
-#include "TestSupport.hpp"
+#include "tests/launcher/TestSupport.hpp"
 
 #include <catch2/catch.hpp>
 

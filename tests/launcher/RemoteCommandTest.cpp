@@ -3,7 +3,7 @@
 // and token file can only arrive on the command line (the token itself never does: `ps` shows it).
 #include "Launcher.hpp"
 #include "RemoteCommand.hpp"
-#include "TestSupport.hpp"
+#include "tests/launcher/TestSupport.hpp"
 #include "common/Error.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,8 +2,8 @@
 // The elastic tube run end to end for one point of the stability grid: a scene made from
 // configs/elastic-tube-1d.yaml with the wall stiffness, window and acceleration replaced, run with
 // `systole run`, its outputs compared with the monolithic reference.
-#include "../integration/support/Processes.hpp"
-#include "../support/Csv.hpp"
+#include "tests/integration/support/Processes.hpp"
+#include "tests/support/Csv.hpp"
 #include "fluid-solver/model/MonolithicTube1d.hpp"
 #include "fluid-solver/model/Tube1dSettings.hpp"
 
@@ -22,7 +22,7 @@ struct TubeCase {
   double inletAmplitude = 3.0;
   long maxIterations = 40;
   /// Solid first and the fluid's Pressure accelerated, instead of the classic fluid first with
-  /// the wall's CrossSectionLength accelerated (see test_tube_grid.cpp for why).
+  /// the wall's CrossSectionLength accelerated (see TubeGridTest.cpp for why).
   bool solidFirst = true;
 };
 

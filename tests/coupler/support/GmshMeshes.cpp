@@ -1,4 +1,4 @@
-#include "GmshMeshes.hpp"
+#include "tests/coupler/support/GmshMeshes.hpp"
 
 #include <gmsh.h>
 

@@ -1,7 +1,7 @@
 // A participant for the three-participant test: on 5 vertices at x = 0..4 it "solves"
 //     out(x) = gain * in(x) + offset + x + t
 // for the scalar it writes, given the scalar it reads. Three of them in a ring (A -> B -> C -> A)
-// have a closed-form fixed point (tests/integration/test_three_participants.cpp); with
+// have a closed-form fixed point (tests/integration/ThreeParticipantsTest.cpp); with
 // |gain_A gain_B gain_C| > 1 plain iteration diverges, so the coupling must accelerate.
 //
 //   systole-test-ring-dummy --scene FILE --participant NAME [--check]

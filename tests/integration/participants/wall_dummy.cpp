@@ -1,4 +1,4 @@
-// A "solid" for tests/integration/test_fluid_coupled.cpp: on `vertices` points evenly spaced from
+// A "solid" for tests/integration/FluidCoupledTest.cpp: on `vertices` points evenly spaced from
 // (x0, y, 0) to (x1, y, 0) it writes the prescribed Displacement (0, A sin(2π t / T), 0) at each
 // window end — the same law as systole-fluid's 2D `wall-motion` setting, uniform in space so that
 // any consistent mapping carries it exactly — and records the Pressure it reads, once per

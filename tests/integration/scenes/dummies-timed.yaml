@@ -1,5 +1,5 @@
 # The solver dummies with DummyCpp's solver taking 20 ms per coupling iteration (--sleep-ms 20),
-# and quantities of interest on the coupler's watch file. test_quantities_timing.cpp checks that
+# and quantities of interest on the coupler's watch file. QuantitiesTimingTest.cpp checks that
 # timing.csv sees the sleep as DummyCpp's solve time, and that the quantities are computed after
 # the run and judged against their references.
 scene: dummies-timed

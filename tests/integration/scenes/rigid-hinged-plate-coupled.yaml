@@ -3,7 +3,7 @@
 # across the plate is P(φ) = P0 (1 - φ/φ1), a moment P(φ) A L/2 about the hinge, against a torsion
 # spring k. The coupled equilibrium is φ* = a / (k + a/φ1) with a = P0 A L/2 (= 1/3 rad here);
 # the damper (about critical) brings the plate there well within the 100 windows.
-# Run by tests/integration/test_rigid_coupled.cpp.
+# Run by tests/integration/RigidCoupledTest.cpp.
 
 scene: rigid-hinged-plate-coupled
 description: Hinged plate against an angle-dependent pressure (rigid-body participant test).

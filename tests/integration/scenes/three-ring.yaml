@@ -1,7 +1,7 @@
 # Three participants in one parallel-implicit loop: a ring A -> B -> C -> A of ring dummies
 # (tests/integration/participants/ring_dummy.cpp), out = gain * in + offset + x + t each. The
 # gains multiply to -2, so plain (Jacobi) iteration diverges; IQN-ILS on all three data converges
-# to the closed-form fixed point, which tests/integration/test_three_participants.cpp checks.
+# to the closed-form fixed point, which tests/integration/ThreeParticipantsTest.cpp checks.
 scene: three-ring
 time: {window: 0.1, end: 1.0}
 participants:

@@ -1,6 +1,6 @@
 # The elastic tube with a stiff wall (E = 1e8), coupled serial-explicit: one exchange per window,
 # staggered. Stable only because the wall is stiff (at E = 1e4 the added-mass effect makes the
-# staggered scheme blow up within a few windows). tests/integration/test_tube.cpp runs it at two
+# staggered scheme blow up within a few windows). tests/integration/TubeTest.cpp runs it at two
 # window sizes against the monolithic reference: the splitting error is first order in the window.
 scene: tube-explicit
 time: {window: 0.01, end: 0.2}

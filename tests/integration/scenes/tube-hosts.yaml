@@ -1,5 +1,5 @@
 # The elastic tube (20 windows, IQN-ILS as in configs/elastic-tube-1d.yaml) with the coupler and
-# each participant on its own host. tests/integration/test_hosts.cpp replaces the three host
+# each participant on its own host. tests/integration/HostsTest.cpp replaces the three host
 # names by network namespaces it makes; `ip netns exec` stands in for ssh. The coupler listens
 # on its host's bridge address, so the participants must reach it over their veth links.
 

@@ -1,5 +1,5 @@
 # The default elastic-tube scene cut to 20 windows: the implicit run compared with the monolithic
-# reference in tests/integration/test_tube.cpp.
+# reference in tests/integration/TubeTest.cpp.
 
 scene: tube-implicit
 description: Pulsating flow through a 1D elastic tube (fluid-structure interaction benchmark).

@@ -5,7 +5,7 @@
 // and the solid (10.77.0.3) each reach it over their own veth pair, so cutting one link leaves
 // the other intact. Names carry the test's pid, so parallel ctest runs never clash; the
 // addresses are private and live only inside these namespaces.
-#include "Processes.hpp"
+#include "tests/integration/support/Processes.hpp"
 
 #include <cerrno>
 #include <csignal>

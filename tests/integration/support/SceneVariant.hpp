@@ -8,7 +8,7 @@
 //     absolute, so the copy finds them;
 //   - output.dir becomes `dir`, and every participant's `settings.output.dir` under the scene's
 //     output dir moves with it (out/x/fluid -> DIR/fluid), so the scene's quantities find them.
-#include "Processes.hpp"
+#include "tests/integration/support/Processes.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -3,7 +3,7 @@
 // ([transport]) three times: as integration/<case> over TCP, and as integration/unix/<case> and
 // integration/mpi-port/<case> with SYSTOLE_TEST_TRANSPORT=unix or mpi-port, where every scene a
 // test uses is rewritten to listen that way (coupler.listen: unix or mpi-port).
-#include "Processes.hpp"
+#include "tests/integration/support/Processes.hpp"
 
 #include <cstdlib>
 #include <fstream>

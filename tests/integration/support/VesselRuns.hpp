@@ -3,8 +3,8 @@
 // copies of its two .geo meshes, and the wave speed measured from its stations as
 // validation/vessel.py measures it: the half-peak arrival of the radial wall displacement at each
 // station whose peak has passed, and the least-squares slope of position against arrival time.
-#include "../../support/Csv.hpp"
-#include "SceneVariant.hpp"
+#include "tests/support/Csv.hpp"
+#include "tests/integration/support/SceneVariant.hpp"
 
 #include <algorithm>
 #include <cmath>

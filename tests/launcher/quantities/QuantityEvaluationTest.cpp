@@ -1,7 +1,7 @@
 // A scene's quantities evaluated on an output directory: from/scale applied, references judged,
 // failures reported as values-less rows, quantities.csv and the table exact.
-#include "../TestSupport.hpp"
-#include "Signals.hpp"
+#include "tests/launcher/TestSupport.hpp"
+#include "tests/launcher/quantities/Signals.hpp"
 #include "coupler/config/SceneLoader.hpp"
 #include "quantities/QuantitiesCsv.hpp"
 #include "quantities/QuantityEvaluation.hpp"

@@ -1,5 +1,5 @@
 // The reductions on synthetic series whose mean, amplitude, frequency and crossings are known.
-#include "Signals.hpp"
+#include "tests/launcher/quantities/Signals.hpp"
 #include "quantities/Periods.hpp"
 #include "quantities/Reductions.hpp"
 

@@ -1,5 +1,5 @@
 // Reading a run's CSV time series: what is read, and the exact note for each thing that is wrong.
-#include "../TestSupport.hpp"
+#include "tests/launcher/TestSupport.hpp"
 #include "quantities/SeriesFile.hpp"
 
 #include <catch2/catch.hpp>
