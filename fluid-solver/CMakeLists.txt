@@ -7,14 +7,5 @@ target_link_libraries(systole_fluid_models PUBLIC systole_tube systole_common Ei
 # Models navier-stokes and stokes (fluid-solver/ns).
 add_subdirectory(ns)
 
-if(TARGET systole_adapter)
-  add_executable(systole-fluid main.cpp NavierStokesParticipant.cpp Tube1dParticipant.cpp)
-  target_link_libraries(systole-fluid PRIVATE systole_fluid_models systole_fluid_ns systole_adapter)
-else()
-  # The adapter library is not there yet: compile main.cpp against its header so it stays
-  # buildable, without an executable that cannot link.
-  message(STATUS "systole-fluid: no target systole_adapter yet, compiling main.cpp only")
-  add_library(systole_fluid_main OBJECT main.cpp NavierStokesParticipant.cpp Tube1dParticipant.cpp)
-  target_include_directories(systole_fluid_main PRIVATE ${CMAKE_SOURCE_DIR}/adapters/include)
-  target_link_libraries(systole_fluid_main PRIVATE systole_fluid_models systole_fluid_ns)
-endif()
+add_executable(systole-fluid main.cpp NavierStokesParticipant.cpp Tube1dParticipant.cpp)
+target_link_libraries(systole-fluid PRIVATE systole_fluid_models systole_fluid_ns systole_adapter)

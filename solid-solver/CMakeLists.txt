@@ -9,14 +9,5 @@ file(GLOB solid_fe_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fe/*.cp
 add_library(systole_solid_fe STATIC ${solid_fe_sources})
 target_link_libraries(systole_solid_fe PUBLIC systole_fem)
 
-if(TARGET systole_adapter)
-  add_executable(systole-solid main.cpp SolidFeParticipant.cpp TubeWallParticipant.cpp)
-  target_link_libraries(systole-solid PRIVATE systole_solid_models systole_solid_fe systole_adapter)
-else()
-  # The adapter library is not there yet: compile main.cpp against its header so it stays
-  # buildable, without an executable that cannot link.
-  message(STATUS "systole-solid: no target systole_adapter yet, compiling main.cpp only")
-  add_library(systole_solid_main OBJECT main.cpp SolidFeParticipant.cpp TubeWallParticipant.cpp)
-  target_include_directories(systole_solid_main PRIVATE ${CMAKE_SOURCE_DIR}/adapters/include)
-  target_link_libraries(systole_solid_main PRIVATE systole_solid_models systole_solid_fe)
-endif()
+add_executable(systole-solid main.cpp SolidFeParticipant.cpp TubeWallParticipant.cpp)
+target_link_libraries(systole-solid PRIVATE systole_solid_models systole_solid_fe systole_adapter)
