@@ -65,7 +65,7 @@ participants:
       # the wiggle on top) against 0.1923 m at 0.73 s, and 2.0 instead of 2.4 iterations/window.
       time: {scheme: generalized-alpha, spectral-radius: 0}
       interface: {group: interface, read: Force}
-      output: {dir: out/perpendicular-flap/solid, fields-every: 10}
+      output: {dir: out/perpendicular-flap/solid, every: 10}
 
 coupling:
   scheme: parallel-implicit

@@ -31,6 +31,6 @@ participants:
       linear-solver: {type: cholmod}
       output:
         dir: out/solid-csm3
-        fields-every: 20
+        every: 20
         watch:
           - {name: A, point: [0.6, 0.2, 0]}

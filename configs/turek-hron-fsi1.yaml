@@ -69,7 +69,7 @@ participants:
       boundary: [{group: clamp, type: fixed}]
       time: {scheme: newmark}
       interface: {group: interface, read: Force}
-      output: {dir: out/turek-hron-fsi1/solid, fields-every: 20}
+      output: {dir: out/turek-hron-fsi1/solid, every: 20}
 
 coupling:
   scheme: serial-implicit

@@ -73,7 +73,7 @@ participants:
       boundary: [{group: clamp, type: fixed}]
       time: {scheme: newmark}
       interface: {group: interface, read: Force}
-      output: {dir: out/turek-hron-fsi2/solid, fields-every: 50}
+      output: {dir: out/turek-hron-fsi2/solid, every: 50}
 
 coupling:
   scheme: serial-implicit

@@ -91,7 +91,7 @@ participants:
       boundary: [{group: ends, type: fixed}]
       time: {scheme: generalized-alpha, spectral-radius: 0}
       interface: {group: inner, read: Traction}
-      output: {dir: out/vessel-pressure-wave/solid, fields-every: 10}
+      output: {dir: out/vessel-pressure-wave/solid, every: 10}
 
 coupling:
   scheme: serial-implicit

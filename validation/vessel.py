@@ -230,7 +230,7 @@ def variant(name, E=BENCHMARK_E, fluid_h=None, wall_cells=None, dt=None, benchma
         watch["axis-" + station_name(z)] = [0, 0, z]
         watch["wall-" + station_name(z)] = [INNER, 0, z]  # the nearest vertex is on the wall
     fluid["output"] = {"dir": os.path.join(directory, "fluid"), "every": 0, "watch": watch}
-    solid["output"] = {"dir": os.path.join(directory, "solid"), "fields-every": 0}
+    solid["output"] = {"dir": os.path.join(directory, "solid"), "every": 0}
     s["output"]["dir"] = directory
     path = directory + ".yaml"
     with open(path, "w") as f:

@@ -17,8 +17,6 @@ std::string env(const char* name) {
 }
 } // namespace
 
-std::string runDirectory(const config::Scene& scene) { return config::outputDirectory(scene.output); }
-
 CouplerAddress findCoupler(const config::Scene& scene) {
   CouplerAddress found{env("SYSTOLE_COUPLER"), transport::runTokenFromEnvironment()};
   if (!found.address.empty()) return found;

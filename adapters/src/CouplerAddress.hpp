@@ -14,7 +14,5 @@ struct CouplerAddress {
 /// transport::runTokenFromEnvironment) when set; else the coupler's address file in the output dir,
 /// waited for up to coupler.connect-timeout. Throws PeerError naming the file on expiry.
 CouplerAddress findCoupler(const config::Scene& scene);
-/// The run directory the coupler writes into: $SYSTOLE_OUTPUT_DIR, else the scene's output.dir.
-std::string runDirectory(const config::Scene& scene);
 
 } // namespace systole::adapter

@@ -171,12 +171,12 @@ public:
     const transport::ChannelOptions options = config::channelOptions(scene_.coupler);
     transport::ConnectLock connectLock; // held until the coupler's Welcome (see ConnectLock)
     if (transport::MpiPortAddress::matches(where.address)) {
-      const std::string run = adapter::runDirectory(scene_);
-      transport::useOmpiServer(transport::ompiServerUriPath(run));
+      const runtime::RunDirectory run = config::runDirectory(scene_.output);
+      transport::useOmpiServer(run.ompiServerUriFile());
       transport::MpiEngine::instance(); // initialises MPI before connectGroup() asks it
       channel_ = transport::connectMpiPort(where.address, inbox_, options,
                                            scene_.coupler.connectTimeout, connectGroup(),
-                                           run + "/.systole/mpi-connect.lock", &connectLock);
+                                           run.mpiConnectLockFile(), &connectLock);
     } else {
       io_.emplace(inbox_);
       channel_ = transport::connectSocket(io_->context(), where.address, inbox_, options,

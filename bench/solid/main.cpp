@@ -97,7 +97,7 @@ void writeScene(const TubeCase& c, const LinearSolverChoice& solver, const fs::p
   y
     << "      linear-solver: {type: " << solver.type;
   if (!solver.options.empty()) y << ", petsc-options: \"" << solver.options << "\"";
-  y << "}\n      output: {dir: out-" << solver.name << ", fields-every: 0, watch: [{name: A, point: ["
+  y << "}\n      output: {dir: out-" << solver.name << ", every: 0, watch: [{name: A, point: ["
     << c.watchX() << ", 0, " << c.watchZ() << "]}]}\n";
 }
 

@@ -28,6 +28,10 @@ std::string RunDirectory::socketFile() const {
   return (fs::absolute(path_) / ".systole" / "coupler.sock").string();
 }
 
+std::string RunDirectory::ompiServerUriFile() const { return internalDirectory() + "/ompi-server.uri"; }
+std::string RunDirectory::ompiServerLogFile() const { return internalDirectory() + "/ompi-server.log"; }
+std::string RunDirectory::mpiConnectLockFile() const { return internalDirectory() + "/mpi-connect.lock"; }
+
 std::string RunDirectory::participantDirectory(const std::string& own,
                                                const std::string& participant) const {
   if (!overridden()) return own;

@@ -33,6 +33,11 @@ public:
   std::string tokenFile() const;
   /// The coupler's Unix-domain socket (listen: unix), absolute.
   std::string socketFile() const;
+  /// listen: mpi-port: the URI of the coupler's ompi-server, its log, and the lock that lets one
+  /// participant at a time connect (see transport::ConnectLock).
+  std::string ompiServerUriFile() const;
+  std::string ompiServerLogFile() const;
+  std::string mpiConnectLockFile() const;
 
   /// Where a participant whose settings say output.dir `own` writes. Unchanged unless the run
   /// directory is overridden; then a directory under the scene's output.dir moves with it

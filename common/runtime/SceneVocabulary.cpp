@@ -93,4 +93,13 @@ std::vector<WatchPoint> readWatchPoints(const yaml::Settings& watch, const std::
   return result;
 }
 
+OutputBlock readOutput(const yaml::Settings& output, const std::string& defaultDir,
+                       const std::string& ownMesh) {
+  OutputBlock block;
+  block.dir = output.string("dir", defaultDir);
+  block.every = static_cast<int>(output.integer("every", 1, yaml::Range::atLeast(0)));
+  block.watch = readWatchPoints(output.child("watch"), ownMesh);
+  return block;
+}
+
 } // namespace systole::runtime

@@ -7,6 +7,7 @@
 //   interface: GROUP                      # or {group: GROUP, write: DATA} / {group, read: DATA}
 //   output:
 //     dir: out/x                          # moved under $SYSTOLE_OUTPUT_DIR when that is set
+//     every: 10                           # fields every 10th step (0: none; default 1)
 //     watch: [{name: A, point: [0.6, 0.2, 0]}, ...]   # the scene's own form (output.watch);
 //                                         # `mesh`, if given, must be this participant's mesh;
 //                                         # 2 coordinates mean z = 0
@@ -64,5 +65,15 @@ struct WatchPoint {
 /// ("": any).
 /// The map {name: [x, y, z]} is read as well (the fluid's older form).
 std::vector<WatchPoint> readWatchPoints(const yaml::Settings& watch, const std::string& ownMesh);
+
+struct OutputBlock {
+  std::string dir;
+  int every = 1; ///< field output every `every` steps, 0: none
+  std::vector<WatchPoint> watch;
+};
+/// output: {dir, every, watch}; `defaultDir` when dir is not given. The caller reads its own
+/// further keys (the fluid's forces) and finish()es the block.
+OutputBlock readOutput(const yaml::Settings& output, const std::string& defaultDir,
+                       const std::string& ownMesh);
 
 } // namespace systole::runtime

@@ -15,10 +15,6 @@
 
 namespace systole::transport {
 
-std::string ompiServerUriPath(const std::string& runDirectory) {
-  return runDirectory + "/.systole/ompi-server.uri";
-}
-
 OmpiServer::OmpiServer(const std::string& uriPath, const std::string& logPath, double timeout)
     : uriPath_(uriPath) {
   std::error_code ignored;

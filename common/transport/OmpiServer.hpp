@@ -10,9 +10,6 @@
 
 namespace systole::transport {
 
-/// <run dir>/.systole/ompi-server.uri
-std::string ompiServerUriPath(const std::string& runDirectory);
-
 class OmpiServer {
 public:
   /// Starts ompi-server writing its URI to `uriPath` and waits (up to `timeout` s) for it. It dies

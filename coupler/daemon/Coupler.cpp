@@ -141,8 +141,8 @@ int Coupler::run() {
     int ranks = 0;
     for (const auto& [name, p] : scene_.participants) ranks += p.ranks;
     if (!std::getenv("OMPI_MCA_pmix_server_uri")) {
-      const std::string uri = transport::ompiServerUriPath(run.path());
-      ompiServer.emplace(uri, run.internalDirectory() + "/ompi-server.log", 10.0);
+      const std::string uri = run.ompiServerUriFile();
+      ompiServer.emplace(uri, run.ompiServerLogFile(), 10.0);
       transport::useOmpiServer(uri);
     }
     listenerPtr = std::make_unique<transport::MpiPortListener>(inbox, options, ranks);

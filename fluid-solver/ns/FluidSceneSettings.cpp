@@ -180,9 +180,10 @@ std::optional<WallMotion> readWallMotion(const yaml::Settings& wall) {
 
 void readOutput(const yaml::Settings& output, const std::string& ownMesh, FluidSceneSettings& result) {
   if (!output.present()) return;
-  result.outputDir = output.string("dir", "out/fluid");
-  result.outputEvery = static_cast<int>(output.integer("every", 1, Range::atLeast(0)));
-  result.watchPoints = runtime::readWatchPoints(output.child("watch"), ownMesh);
+  runtime::OutputBlock block = runtime::readOutput(output, "out/fluid", ownMesh);
+  result.outputDir = block.dir;
+  result.outputEvery = block.every;
+  result.watchPoints = std::move(block.watch);
   const yaml::Settings forces = output.child("forces");
   for (const auto& name : forces.keys()) {
     const yaml::Settings groups = forces.child(name);

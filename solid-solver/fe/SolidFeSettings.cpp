@@ -131,10 +131,10 @@ void readInterface(const Settings& s, bool coupled, SolidFeSettings& r) {
 
 void readOutput(const Settings& output, const std::string& participant, const std::string& ownMesh,
                 SolidFeSettings& r) {
-  r.outputDir = output.string("dir", "out/" + participant);
-  r.fieldsEvery = static_cast<int>(output.integer("fields-every", 1, Range::atLeast(0)));
-  for (const auto& [name, x] : runtime::readWatchPoints(output.child("watch"), ownMesh))
-    r.watch.push_back({name, Eigen::Vector3d(x[0], x[1], x[2])});
+  const runtime::OutputBlock block = runtime::readOutput(output, "out/" + participant, ownMesh);
+  r.outputDir = block.dir;
+  r.fieldsEvery = block.every;
+  for (const auto& [name, x] : block.watch) r.watch.push_back({name, Eigen::Vector3d(x[0], x[1], x[2])});
   output.finish();
 }
 

@@ -20,7 +20,7 @@
 //     interface: {group: interface, read: Pressure}  # coupling: the boundary group whose nodes
 //                               # are exchanged and what is read there: Pressure | Traction |
 //                               # Force (or interface: GROUP and read-data: DATA)
-//     output: {dir: out/x, fields-every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}
+//     output: {dir: out/x, every: 10, watch: [{name: A, point: [0.6, 0.2, 0]}]}
 //                               # the keys every solver shares: common/runtime/SceneVocabulary.hpp
 //
 // Loads: a `pressure` in loads.surface follows the deformed surface unless `follower: false`

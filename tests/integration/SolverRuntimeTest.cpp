@@ -105,7 +105,7 @@ TEST_CASE("solver runtime: $SYSTOLE_OUTPUT_DIR moves the fluid's and the solid's
   CHECK(std::filesystem::is_regular_file(out + "/fluid/watch-mid.csv"));
 
   const std::string solid = solidScene(
-      dir, "      output: {dir: out/runtime-solid, fields-every: 0, watch: [{name: A, mesh: Solid-Interface, "
+      dir, "      output: {dir: out/runtime-solid, every: 0, watch: [{name: A, mesh: Solid-Interface, "
            "point: [0.6, 0.2]}]}\n");
   const auto s = runToEnd(bin("systole-solid"), {"--standalone", solid}, {{"SYSTOLE_OUTPUT_DIR", out}}, 120);
   INFO(s.err);

@@ -4,6 +4,8 @@
 #include "common/fem/WatchPoints.hpp"
 #include "common/fem/XdmfWriter.hpp"
 
+#include "tests/support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 #include <gmsh.h>
 #include <hdf5.h>
@@ -55,12 +57,9 @@ TEST_CASE("XDMF time series and watch points are written and read back") {
   H5Fclose(file);
   CHECK(back == u);
 
-  std::ifstream csv(dir / "watch-corner.csv");
-  std::string header, row0, row1;
-  std::getline(csv, header);
-  std::getline(csv, row0);
-  std::getline(csv, row1);
-  CHECK(header == "time,ux,uy,uz");
-  CHECK(row1 == "0.5,2,2,2");
+  const auto csv = systole::test::readCsvCells((dir / "watch-corner.csv").string());
+  CHECK(csv.header == std::vector<std::string>{"time", "ux", "uy", "uz"});
+  REQUIRE(csv.rows.size() == 2);
+  CHECK(csv.rows[1] == std::vector<std::string>{"0.5", "2", "2", "2"});
   std::filesystem::remove_all(dir);
 }

@@ -38,6 +38,9 @@ TEST_CASE("run directory: the scene's output.dir, its default and the .systole f
   CHECK(std::filesystem::path(run.tokenFile()).is_absolute());
   CHECK(run.tokenFile() == (std::filesystem::current_path() / "out/demo/.systole/token").string());
   CHECK(run.socketFile() == (std::filesystem::current_path() / "out/demo/.systole/coupler.sock").string());
+  CHECK(run.ompiServerUriFile() == "out/demo/.systole/ompi-server.uri");
+  CHECK(run.ompiServerLogFile() == "out/demo/.systole/ompi-server.log");
+  CHECK(run.mpiConnectLockFile() == "out/demo/.systole/mpi-connect.lock");
   CHECK(RunDirectory::ofScene(systole::yaml::Settings::loadString("output: {dir: r}\n", "s.yaml")).path() == "r");
   CHECK(RunDirectory::ofScene(systole::yaml::Settings::loadString("{}\n", "s.yaml")).path() == "out");
   CHECK(run.participantDirectory("out/demo/fluid", "Fluid") == "out/demo/fluid");

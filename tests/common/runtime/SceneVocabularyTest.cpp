@@ -117,3 +117,23 @@ TEST_CASE("interface: GROUP or {group, DATA-KEY}", "[common][runtime]") {
   CHECK(runtime::readInterface(bad.child("interface"), "read", data, "Pressure").group.empty());
   CHECK(errorsOf(bad) == "dir/scene.yaml:2: settings.interface: missing required key 'group'");
 }
+
+TEST_CASE("output: {dir, every, watch} with their defaults, every >= 0", "[common][runtime]") {
+  const auto given = settingsOf("  output: {dir: out/x, every: 10, watch: [{name: A, point: [1, 2]}]}\n");
+  const auto block = runtime::readOutput(given.child("output"), "out/default", "Solid");
+  CHECK(errorsOf(given).empty());
+  CHECK(block.dir == "out/x");
+  CHECK(block.every == 10);
+  REQUIRE(block.watch.size() == 1);
+  CHECK(block.watch[0].point == std::array<double, 3>{1, 2, 0});
+
+  const auto empty = settingsOf("  output: {}\n");
+  const auto defaults = runtime::readOutput(empty.child("output"), "out/default", "Solid");
+  CHECK(defaults.dir == "out/default");
+  CHECK(defaults.every == 1);
+  CHECK(defaults.watch.empty());
+
+  const auto negative = settingsOf("  output: {every: -1}\n");
+  runtime::readOutput(negative.child("output"), "out/default", "Solid");
+  CHECK_THAT(errorsOf(negative), Catch::Contains("dir/scene.yaml:2") && Catch::Contains("every"));
+}

@@ -2,6 +2,8 @@
 // channel scene) exits 0 and writes watch-point rows with finite values, the XDMF field file and
 // the output.forces rows;
 // --check validates a coupled participant; a misspelt key exits 2 naming the file, line and key.
+#include "tests/support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -49,11 +51,6 @@ int run(const std::string& arguments, const std::string& log, const std::string&
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 } // namespace
 
 TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and watch points") {
@@ -62,14 +59,10 @@ TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and wat
   std::filesystem::remove_all(dir);
   const std::string path = scene(dir, "", 0.01);
   REQUIRE(run("--standalone " + path, dir + "/log.txt") == 0);
-  std::ifstream csv(dir + "/watch-mid.csv");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(csv, line);) lines.push_back(line);
-  REQUIRE(lines.size() == 4); // header, t = 0 and two steps
+  const auto watch = systole::test::readCsvRows(dir + "/watch-mid.csv");
+  REQUIRE(watch.rows.size() == 3); // t = 0 and two steps
   // The last row: time 0.01 and a forward velocity below the inlet peak.
-  std::istringstream row(lines.back());
-  std::vector<double> values;
-  for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+  const std::vector<double>& values = watch.rows.back();
   REQUIRE(values.size() == 4);
   CHECK(values[0] == Approx(0.01));
   CHECK(values[1] > 0.0);
@@ -77,20 +70,16 @@ TEST_CASE("systole-fluid --standalone: moving-wall channel writes fields and wat
   for (double v : values) CHECK(std::isfinite(v));
   CHECK(std::filesystem::exists(dir + "/fluid.xdmf"));
   // output.forces: one row per step (none at t = 0) of four finite numbers, the force non-zero.
-  std::ifstream forces(dir + "/forces-walls.csv");
-  std::vector<std::string> forceLines;
-  for (std::string line; std::getline(forces, line);) forceLines.push_back(line);
-  REQUIRE(forceLines.size() == 3);
-  CHECK(forceLines.front() == "time,fx,fy,fz");
-  std::istringstream forceRow(forceLines.back());
-  std::vector<double> force;
-  for (std::string cell; std::getline(forceRow, cell, ',');) force.push_back(std::stod(cell));
+  const auto forces = systole::test::readCsvRows(dir + "/forces-walls.csv");
+  REQUIRE(forces.rows.size() == 2);
+  CHECK(forces.header == std::vector<std::string>{"time", "fx", "fy", "fz"});
+  const std::vector<double>& force = forces.rows.back();
   REQUIRE(force.size() == 4);
   CHECK(force[0] == Approx(0.01));
   for (double v : force) CHECK(std::isfinite(v));
   CHECK(std::hypot(force[1], force[2]) > 0.0);
   CHECK(force[3] == 0.0);
-  CHECK(slurp(dir + "/log.txt").find("min Jacobian") != std::string::npos);
+  CHECK(systole::test::readText(dir + "/log.txt").find("min Jacobian") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
@@ -101,16 +90,16 @@ TEST_CASE("systole-fluid: --check accepts a coupled scene, a misspelt key exits 
   CHECK(run("--scene " + scene(dir, "", 0.01) + " --participant Fluid --check", dir + "/a.txt") == 0);
   const std::string bad = scene(dir, "      time-stepp: 0.001\n", 0.01);
   CHECK(run("--scene " + bad + " --participant Fluid --check", dir + "/b.txt") == 2);
-  const std::string message = slurp(dir + "/b.txt");
+  const std::string message = systole::test::readText(dir + "/b.txt");
   CHECK(message.find("time-stepp") != std::string::npos);
   CHECK(message.find("scene.yaml:") != std::string::npos);
   // A mesh file that is not there is named on its key, with the directory paths are taken from.
-  std::string text = slurp(scene(dir, "", 0.01));
+  std::string text = systole::test::readText(scene(dir, "", 0.01));
   const std::string real = std::string(SYSTOLE_SOURCE_DIR) + "/meshes/fluid/channel.geo";
   text.replace(text.find(real), real.size(), "../meshes/fluid/chanel.geo");
   std::ofstream(dir + "/missing.yaml") << text;
   CHECK(run("--scene " + dir + "/missing.yaml --participant Fluid --check", dir + "/c.txt") == 2);
-  const std::string missing = slurp(dir + "/c.txt");
+  const std::string missing = systole::test::readText(dir + "/c.txt");
   INFO(missing);
   CHECK(missing.find("missing.yaml:") != std::string::npos);
   CHECK(missing.find("settings.mesh: no file") != std::string::npos);
@@ -132,13 +121,9 @@ TEST_CASE("systole-fluid --standalone runs the shipped configs/fluid-channel-sta
   CHECK(std::filesystem::exists(out + "/fluid.xdmf"));
   for (const char* watch : {"mid", "outlet"}) {
     INFO(watch);
-    std::ifstream csv(out + "/watch-" + watch + ".csv");
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(csv, line);) lines.push_back(line);
-    REQUIRE(lines.size() == 22); // header, t = 0 and 20 steps
-    std::istringstream row(lines.back());
-    std::vector<double> values;
-    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+    const auto rows = systole::test::readCsvRows(out + "/watch-" + watch + ".csv").rows;
+    REQUIRE(rows.size() == 21); // t = 0 and 20 steps
+    const std::vector<double>& values = rows.back();
     REQUIRE(values.size() == 4);
     CHECK(values[0] == Approx(0.1));
     CHECK(values[1] > 0.0); // forward flow on the axis, below the inlet's pulse peak 0.45

@@ -8,6 +8,8 @@
 // with the 3D default linear solver, the field split (pressure block found by its zero diagonal
 // over ranks), to 1e-7 of the axial velocity and pressure. The third runs the channel with the
 // stabilized P1–P1 element (semi-implicit steps, one MUMPS solve each) to the same 1e-8.
+#include "tests/support/Csv.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -72,25 +74,6 @@ std::string writePipeScene(const std::filesystem::path& dir) {
   return path.string();
 }
 
-std::vector<std::vector<double>> readCsv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The moving-wall channel on 1 and 2 ranks: watch points equal to 1e-8 of each column's scale.
 void channelOnOneAndTwoRanks(const std::string& name, const std::string& extra) {
   const auto base = std::filesystem::temp_directory_path() /
@@ -102,11 +85,11 @@ void channelOnOneAndTwoRanks(const std::string& name, const std::string& extra) 
                        (base / "one.log").string() + " 2>&1").c_str()) == 0);
   REQUIRE(std::system((env + "timeout 60 mpirun -np 2 --oversubscribe " + kBin + " --standalone " +
                        two + " > " + (base / "two.log").string() + " 2>&1").c_str()) == 0);
-  CHECK(slurp(base / "one.log").find("on 1 MPI rank(s)") != std::string::npos);
-  CHECK(slurp(base / "two.log").find("on 2 MPI rank(s)") != std::string::npos);
+  CHECK(systole::test::readText((base / "one.log").string()).find("on 1 MPI rank(s)") != std::string::npos);
+  CHECK(systole::test::readText((base / "two.log").string()).find("on 2 MPI rank(s)") != std::string::npos);
   for (const std::string point : {"mid", "out"}) {
-    const auto a = readCsv(base / "one" / ("watch-" + point + ".csv"));
-    const auto b = readCsv(base / "two" / ("watch-" + point + ".csv"));
+    const auto a = systole::test::readCsvRows(base / "one" / ("watch-" + point + ".csv")).rows;
+    const auto b = systole::test::readCsvRows(base / "two" / ("watch-" + point + ".csv")).rows;
     REQUIRE(a.size() == 5); // t = 0 and four steps
     REQUIRE(b.size() == a.size());
     for (std::size_t column = 1; column < a.front().size(); ++column) {
@@ -143,9 +126,9 @@ TEST_CASE("systole-fluid --standalone: a 3D pipe with the field-split solver on 
                        (base / "one.log").string() + " 2>&1").c_str()) == 0);
   REQUIRE(std::system((env + "timeout 60 mpirun -np 2 --oversubscribe " + kBin + " --standalone " +
                        two + " > " + (base / "two.log").string() + " 2>&1").c_str()) == 0);
-  CHECK(slurp(base / "two.log").find("on 2 MPI rank(s)") != std::string::npos);
-  const auto a = readCsv(base / "one" / "watch-mid.csv");
-  const auto b = readCsv(base / "two" / "watch-mid.csv");
+  CHECK(systole::test::readText((base / "two.log").string()).find("on 2 MPI rank(s)") != std::string::npos);
+  const auto a = systole::test::readCsvRows(base / "one" / "watch-mid.csv").rows;
+  const auto b = systole::test::readCsvRows(base / "two" / "watch-mid.csv").rows;
   REQUIRE(a.size() == 2); // t = 0 and the step
   REQUIRE(b.size() == a.size());
   // Krylov solves to 1e-10 and Newton to 1e-10: the axial velocity and the pressure agree to 1e-7

@@ -82,7 +82,7 @@ inline std::string sceneVariant(const std::string& config, const std::string& di
 inline std::vector<std::pair<std::string, std::string>>
 withoutFieldOutput(std::vector<std::pair<std::string, std::string>> overrides) {
   overrides.push_back({"participants.Fluid.settings.output.every", "0"});
-  overrides.push_back({"participants.Solid.settings.output.fields-every", "0"});
+  overrides.push_back({"participants.Solid.settings.output.every", "0"});
   return overrides;
 }
 

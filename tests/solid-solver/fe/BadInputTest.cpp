@@ -16,7 +16,7 @@ std::string scene(const std::string& material, const std::string& boundary) {
          "      mesh: {file: " SYSTOLE_SOURCE_DIR "/meshes/solid/turek-hron-csm.geo, order: 1, size: 0.01}\n"
          "      material: " + material + "\n"
          "      boundary: [" + boundary + "]\n"
-         "      output: {dir: /tmp/systole-solid-bad-input, fields-every: 0}\n";
+         "      output: {dir: /tmp/systole-solid-bad-input, every: 0}\n";
 }
 
 const std::string goodMaterial =

@@ -43,7 +43,7 @@ std::string solidSettings(const fs::path& out, bool coupled, bool withPressure) 
   s << "      time: {scheme: newmark}\n"
     << "      newton: {residual-tolerance: 1.0e-10, increment-tolerance: 1.0e-10}\n";
   if (coupled) s << "      interface: interface\n      read-data: Pressure\n";
-  s << "      output: {dir: " << out.string() << ", fields-every: 0, watch: [{name: A, point: [0.6, 0.2, 0]}]}\n";
+  s << "      output: {dir: " << out.string() << ", every: 0, watch: [{name: A, point: [0.6, 0.2, 0]}]}\n";
   return s.str();
 }
 

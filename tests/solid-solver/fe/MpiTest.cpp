@@ -77,7 +77,7 @@ TEST_CASE("CSM3 dynamic steps give the same tip displacement on 1 and 2 MPI rank
          "      time: {scheme: newmark}\n"
          "      newton: {residual-tolerance: 1.0e-10, increment-tolerance: 1.0e-10}\n"
          "      linear-solver: {type: petsc, petsc-options: \"-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps\"}\n"
-         "      output: {fields-every: 0, watch: [{name: A, point: [0.6, 0.2, 0]}]}\n";
+         "      output: {every: 0, watch: [{name: A, point: [0.6, 0.2, 0]}]}\n";
   const auto [tip1, tip2] = runOnOneAndTwo(scene.string(), "csm3");
   fs::remove_all(dir);
   CHECK(tip1.second < -1e-4); // it has moved (a 20-step swing under gravity)
