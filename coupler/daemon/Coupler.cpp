@@ -28,8 +28,6 @@ namespace systole::daemon {
 
 namespace fs = std::filesystem;
 
-std::string outputDirectory(const config::Scene& scene) { return config::outputDirectory(scene.output); }
-
 std::string addressFilePath(const config::Scene& scene) {
   return config::runDirectory(scene.output).addressFile();
 }

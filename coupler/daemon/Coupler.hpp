@@ -31,7 +31,5 @@ private:
 /// Where a coupler writes "ADDRESS TOKEN" for participants started by hand:
 /// <output.dir>/.systole/coupler (honours $SYSTOLE_OUTPUT_DIR over output.dir).
 std::string addressFilePath(const config::Scene& scene);
-/// The output directory actually used ($SYSTOLE_OUTPUT_DIR or output.dir).
-std::string outputDirectory(const config::Scene& scene);
 
 } // namespace systole::daemon
